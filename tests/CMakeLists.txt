@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per source area; each globs its own folder, so a new
+# test file needs no edit here. Tests that run the driver get its path and the
+# source tree through compile definitions.
+function(wcmps_test_area name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE wcmps GTest::gtest GTest::gtest_main wcmps_warnings ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    WCMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WCMPS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    WCMPS_EXE="$<TARGET_FILE:wcmps_app>")
+  add_dependencies(${name} wcmps_app)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+wcmps_test_area(wcmps_tests wcmps)
+wcmps_test_area(geometry_tests geometry)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
+  add_subdirectory(compare)
+endif()
+
+# A tiny consumer project built against the installed tree (find_package(wcmps)).
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
