@@ -4,23 +4,25 @@ include(GoogleTest)
 # One GoogleTest executable per source area; each globs its own folder, so a new
 # test file needs no edit here. Tests that run the driver get its path and the
 # source tree through compile definitions.
-function(wcmps_test_area name dir)
+function(wcmps_test_area name dir lib)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE wcmps GTest::gtest GTest::gtest_main wcmps_warnings ${ARGN})
+  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest GTest::gtest_main wcmps_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE
     WCMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WCMPS_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    WCMPS_EXE="$<TARGET_FILE:wcmps_app>")
-  add_dependencies(${name} wcmps_app)
+    WCMPS_EXE="${PROJECT_BINARY_DIR}/bin/wcmps")
+  if(lib STREQUAL "wcmps")
+    add_dependencies(${name} wcmps_app)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-wcmps_test_area(wcmps_tests wcmps)
-wcmps_test_area(geometry_tests geometry)
+wcmps_test_area(wcmps_tests wcmps wcmps)
+wcmps_test_area(geometry_tests geometry wcmps_geometry)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
   add_subdirectory(compare)
 endif()

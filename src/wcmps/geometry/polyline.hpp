@@ -1,0 +1,29 @@
+// A 2D polyline: the common currency between the bed curves (SPEC §5), the MPS wall
+// generator (SPEC §4, solid walls) and the blockMesh writer.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace wcmps::geometry {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Polyline {
+  std::vector<Vec2> points;
+
+  [[nodiscard]] double length() const;
+  // Points every `spacing` of arc length from the start, the end point included
+  // when the length is (within 1e-9 relative) a multiple of the spacing.
+  [[nodiscard]] std::vector<Vec2> resample(double spacing) const;
+  // The polyline moved by `distance` along its left normal (negative: right),
+  // with mitred joins so that outer corners are filled; the miter is capped at
+  // 4 x distance for very sharp turns.
+  [[nodiscard]] Polyline offset(double distance) const;
+  // Unsigned distance from p to the polyline.
+  [[nodiscard]] double distance(const Vec2& p) const;
+  // Signed distance: positive on the left of the direction of travel.
+  [[nodiscard]] double signedDistance(const Vec2& p) const;
+};
+
+}  // namespace wcmps::geometry
