@@ -17,7 +17,7 @@ option(WCMPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # and the header-only property_tree
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 

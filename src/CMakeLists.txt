@@ -19,7 +19,7 @@ target_include_directories(wcmps PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(wcmps
-  PUBLIC wcmps_geometry Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+  PUBLIC wcmps_geometry Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Boost::headers
          VTK::CommonCore VTK::CommonDataModel VTK::IOXML
   PRIVATE $<BUILD_INTERFACE:wcmps_warnings>)
 set_target_properties(wcmps PROPERTIES EXPORT_NAME wcmps)

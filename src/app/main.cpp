@@ -1,0 +1,134 @@
+// The `wcmps` driver: run, check (and, with the scenes, geometry) a case file.
+// Exit codes: 0 ok, 1 internal error, 2 bad input (file, key, line named; nothing
+// written), 3 unstable run, 4 output failure, 130 interrupted.
+#include "wcmps/case_loader.hpp"
+#include "wcmps/io/atomic_file.hpp"
+#include "wcmps/run.hpp"
+#include "wcmps/scene_builder.hpp"
+
+#include <boost/program_options.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr int kBadInput = 2;
+constexpr int kOutputFailure = 4;
+
+const char* kUsage =
+    "usage: wcmps <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run CASE.toml     run a case (wcmps run --help for options)\n"
+    "  check CASE.toml   validate a case and print the resolved run\n"
+    "\n"
+    "Case files are documented key by key in mpsCases/README.md.\n";
+
+void onSignal(int) { wcmps::requestStop(); }
+
+struct CaseArguments {
+  std::string file;
+  std::vector<std::string> overrides;
+};
+
+po::options_description caseOptions(CaseArguments& a) {
+  po::options_description o("case options");
+  o.add_options()("set", po::value(&a.overrides)->composing(),
+                  "override a case key, KEY=VALUE with VALUE in TOML syntax (e.g. --set particles.spacing=0.01); repeatable");
+  return o;
+}
+
+// Parses the options after the command; returns false after printing help.
+bool parse(const std::vector<std::string>& args, po::options_description& visible, CaseArguments& a,
+           const char* command) {
+  po::options_description all;
+  all.add(visible).add_options()("case", po::value(&a.file));
+  all.add_options()("help,h", "show this help");
+  po::positional_options_description positional;
+  positional.add("case", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << "usage: wcmps " << command << " CASE.toml [options]\n\n" << visible << "  -h [ --help ]          show this help\n";
+    return false;
+  }
+  if (a.file.empty()) throw po::error(std::string("wcmps ") + command + ": missing the case file (CASE.toml)");
+  return true;
+}
+
+int commandCheck(const std::vector<std::string>& args) {
+  CaseArguments a;
+  po::options_description visible = caseOptions(a);
+  if (!parse(args, visible, a, "check")) return 0;
+  const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
+  const wcmps::Particles ps = wcmps::buildParticles(config);
+  std::cout << wcmps::describeResolvedCase(config, ps);
+  return 0;
+}
+
+int commandRun(const std::vector<std::string>& args) {
+  CaseArguments a;
+  std::string outDir;
+  int threads = 0;
+  double endTime = 0.0;
+  po::options_description visible = caseOptions(a);
+  visible.add_options()("out", po::value(&outDir), "output directory (default runs/<case name>)")(
+      "threads", po::value(&threads), "OpenMP threads (default: all cores)")(
+      "end-time", po::value(&endTime), "override time.end_time (s)");
+  if (!parse(args, visible, a, "run")) return 0;
+  if (threads < 0) throw po::error("--threads must be positive");
+  if (endTime != 0.0) a.overrides.push_back("time.end_time=" + std::to_string(endTime));
+  const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const wcmps::RunResult r = wcmps::runCase(config, {outDir, threads, true});
+  if (r.instability) {
+    const auto& bad = *r.instability;
+    std::cerr << "wcmps: run unstable at step " << bad.step << ", t = " << bad.time << " s: particle " << bad.particle
+              << " at (" << bad.position.x() << ", " << bad.position.y() << "): " << bad.reason
+              << "\nwcmps: last good state written to " << (r.outDir / "last_good_state.vtp").string() << '\n';
+  }
+  std::cout << "wcmps: " << config.name << ": " << r.steps << " steps to t = " << r.endTime << " s in " << r.wallSeconds
+            << " s (" << r.particleStepsPerSecond << " particle-steps/s); output in " << r.outDir.string() << '\n';
+  return wcmps::exitCode(r.status);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return kBadInput;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (command == "run") return commandRun(args);
+    if (command == "check") return commandCheck(args);
+    std::cerr << "wcmps: unknown command '" << command << "'\n" << kUsage;
+    return kBadInput;
+  } catch (const wcmps::CaseError& e) {
+    std::cerr << "wcmps: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const po::error& e) {
+    std::cerr << "wcmps: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const wcmps::OutputError& e) {
+    std::cerr << "wcmps: output failed: " << e.what() << '\n';
+    return kOutputFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "wcmps: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}

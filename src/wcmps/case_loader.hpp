@@ -1,0 +1,20 @@
+// Reads and validates an mpsCases/*.toml file into a CaseConfig. Everything that
+// can be checked before a particle is allocated is checked here: types, ranges,
+// unknown keys, fluid inside the walls, r_e > dl, the particle count.
+#pragma once
+
+#include "wcmps/case.hpp"
+#include "wcmps/io/toml_reader.hpp"
+
+#include <string>
+#include <vector>
+
+namespace wcmps {
+
+// The most particles a case may ask for; beyond it the case is refused before
+// anything is allocated (about 100 bytes a particle).
+inline constexpr double kMaxParticles = 5.0e7;
+
+[[nodiscard]] CaseConfig loadCase(const std::string& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace wcmps

@@ -1,0 +1,20 @@
+// Kernel interpolation at an arbitrary point with Shepard normalisation,
+//   phi(x) = sum_j phi_j W(|x - x_j|) / sum_j W(|x - x_j|),
+// with the MPS kernel (13) at the number-density radius. Pressure takes fluid and
+// wall particles (walls carry the EOS pressure, SPEC §4); velocity takes fluid
+// particles only, so a point near a wall is not dragged to zero by the walls.
+#pragma once
+
+#include "wcmps/neighbours.hpp"
+#include "wcmps/particles.hpp"
+
+namespace wcmps {
+
+struct PointSample {
+  double p = 0.0, u = 0.0, v = 0.0;
+  double fluidWeight = 0.0;  // sum of W over fluid neighbours (0: no fluid near)
+};
+
+[[nodiscard]] PointSample interpolateAt(const Particles& ps, const NeighbourGrid& grid, const Vec2& point, double re);
+
+}  // namespace wcmps

@@ -1,0 +1,24 @@
+#include "wcmps/lattice_constants.hpp"
+
+#include "wcmps/kernel.hpp"
+
+#include <cmath>
+
+namespace wcmps {
+
+LatticeConstants latticeConstants(double spacing, double re) {
+  const int reach = static_cast<int>(std::ceil(re / spacing)) + 1;
+  double sumW = 0.0, sumR2W = 0.0;
+  for (int a = -reach; a <= reach; ++a) {
+    for (int b = -reach; b <= reach; ++b) {
+      if (a == 0 && b == 0) continue;
+      const double r2 = spacing * spacing * (a * a + b * b);
+      const double w = kernelWeight(std::sqrt(r2), re);
+      sumW += w;
+      sumR2W += r2 * w;
+    }
+  }
+  return {sumW, sumW > 0.0 ? sumR2W / sumW : 0.0};
+}
+
+}  // namespace wcmps

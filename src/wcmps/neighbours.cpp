@@ -1,0 +1,46 @@
+#include "wcmps/neighbours.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace wcmps {
+
+NeighbourGrid::NeighbourGrid(const Box& domain, double cellSize)
+    : domain_(domain), cellSize_(cellSize), inverseCell_(1.0 / cellSize) {
+  if (!(cellSize > 0.0)) throw std::invalid_argument("cell size must be positive");
+  const Vec2 extent = domain.max - domain.min;
+  nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cellSize)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cellSize)));
+  if (static_cast<double>(nx_) * ny_ > 2.0e8) throw std::invalid_argument("neighbour grid too large");
+  cellStart_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+}
+
+void NeighbourGrid::update(Particles& ps) {
+  const std::size_t count = ps.size();
+  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  const auto storageCell = static_cast<std::uint32_t>(cells);  // one bucket past the grid
+  cellOf_.resize(count);
+  counts_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t c = ps.kind[i] == Kind::Storage
+                                ? storageCell
+                                : static_cast<std::uint32_t>(cellY(ps.y[i]) * nx_ + cellX(ps.x[i]));
+    cellOf_[i] = c;
+    ++counts_[c];
+  }
+  // Exclusive prefix sum -> first slot of each cell; stable scatter keeps order.
+  std::uint32_t running = 0;
+  for (std::size_t c = 0; c <= cells; ++c) {
+    const std::uint32_t k = counts_[c];
+    counts_[c] = running;
+    if (c < cells) cellStart_[c] = running;
+    running += k;
+  }
+  cellStart_[cells] = counts_[cells];
+  activeCount_ = counts_[cells];
+  order_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) order_[counts_[cellOf_[i]]++] = static_cast<std::uint32_t>(i);
+  ps.permute(order_);
+}
+
+}  // namespace wcmps

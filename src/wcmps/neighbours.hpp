@@ -1,0 +1,85 @@
+// Cell-linked list for the neighbour search. Cells are at least as wide as the
+// largest search radius, so every neighbour of a particle lies in the 3x3 block of
+// cells around it. update() counting-sorts the particles by cell (stable, so the
+// order and every sum over it is reproducible), which also keeps neighbours close
+// in memory.
+#pragma once
+
+#include "wcmps/particles.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace wcmps {
+
+struct Box {
+  Vec2 min{0.0, 0.0};
+  Vec2 max{0.0, 0.0};
+  [[nodiscard]] bool contains(double x, double y) const noexcept {
+    return x >= min.x() && x <= max.x() && y >= min.y() && y <= max.y();
+  }
+};
+
+class NeighbourGrid {
+ public:
+  NeighbourGrid() = default;
+  NeighbourGrid(const Box& domain, double cellSize);
+
+  // Sorts `particles` by cell and rebuilds the cell ranges. Storage particles are
+  // sorted to the end and belong to no cell. Particles outside the domain are
+  // clamped into the border cells (the solver reports them as unstable).
+  void update(Particles& particles);
+
+  [[nodiscard]] double cellSize() const noexcept { return cellSize_; }
+  [[nodiscard]] const Box& domain() const noexcept { return domain_; }
+  // Number of particles placed in cells (all but storage).
+  [[nodiscard]] std::size_t activeCount() const noexcept { return activeCount_; }
+
+  // Calls f(j, dx, dy, r2) for every particle j != i within radius of (px, py),
+  // where (dx, dy) = x_j - (px, py). radius must not exceed the cell size.
+  template <class F>
+  void forEachNeighbour(const Particles& ps, std::size_t i, double px, double py, double radius, F&& f) const {
+    const double r2max = radius * radius;
+    const int cx = cellX(px), cy = cellY(py);
+    const double* xs = ps.x.data();
+    const double* ys = ps.y.data();
+    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy) {
+      const int row = jy * nx_;
+      const int c0 = row + std::max(cx - 1, 0), c1 = row + std::min(cx + 1, nx_ - 1);
+      const std::uint32_t begin = cellStart_[static_cast<std::size_t>(c0)];
+      const std::uint32_t end = cellStart_[static_cast<std::size_t>(c1) + 1];
+      for (std::uint32_t j = begin; j < end; ++j) {
+        const double dx = xs[j] - px, dy = ys[j] - py;
+        const double r2 = dx * dx + dy * dy;
+        if (r2 < r2max && j != i) f(static_cast<std::size_t>(j), dx, dy, r2);
+      }
+    }
+  }
+
+  // The same for a point that is not a particle (probes, interpolation).
+  template <class F>
+  void forEachNear(const Particles& ps, double px, double py, double radius, F&& f) const {
+    forEachNeighbour(ps, static_cast<std::size_t>(-1), px, py, radius, std::forward<F>(f));
+  }
+
+ private:
+  [[nodiscard]] int cellX(double x) const noexcept {
+    const int c = static_cast<int>(std::floor((x - domain_.min.x()) * inverseCell_));
+    return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c);
+  }
+  [[nodiscard]] int cellY(double y) const noexcept {
+    const int c = static_cast<int>(std::floor((y - domain_.min.y()) * inverseCell_));
+    return c < 0 ? 0 : (c >= ny_ ? ny_ - 1 : c);
+  }
+
+  Box domain_{};
+  double cellSize_ = 1.0;
+  double inverseCell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::size_t activeCount_ = 0;
+  std::vector<std::uint32_t> cellStart_;  // nx*ny + 1 offsets into the sorted arrays
+  std::vector<std::uint32_t> cellOf_, order_, counts_;
+};
+
+}  // namespace wcmps

@@ -1,0 +1,61 @@
+#include "wcmps/particles.hpp"
+
+#include <algorithm>
+
+namespace wcmps {
+
+const char* kindName(Kind kind) noexcept {
+  switch (kind) {
+    case Kind::Fluid: return "fluid";
+    case Kind::Wall: return "wall";
+    case Kind::Dummy: return "dummy";
+    case Kind::InflowBuffer: return "inflow_buffer";
+    case Kind::Storage: return "storage";
+  }
+  return "unknown";
+}
+
+void Particles::add(Kind k, const Vec2& position, const Vec2& velocity) {
+  id.push_back(static_cast<std::uint32_t>(x.size()));
+  x.push_back(position.x());
+  y.push_back(position.y());
+  u.push_back(velocity.x());
+  v.push_back(velocity.y());
+  p.push_back(0.0);
+  n.push_back(0.0);
+  kind.push_back(k);
+  surface.push_back(0);
+}
+
+void Particles::reserve(std::size_t count) {
+  for (auto* a : {&x, &y, &u, &v, &p, &n}) a->reserve(count);
+  kind.reserve(count);
+  surface.reserve(count);
+  id.reserve(count);
+}
+
+std::size_t Particles::count(Kind k) const noexcept {
+  return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
+}
+
+namespace {
+template <class T>
+void applyOrder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(a.size());
+  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = a[order[i]];
+  a.swap(scratch);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  std::vector<double> d;
+  for (auto* a : {&x, &y, &u, &v, &p, &n}) applyOrder(*a, order, d);
+  std::vector<Kind> k;
+  applyOrder(kind, order, k);
+  std::vector<std::uint8_t> s;
+  applyOrder(surface, order, s);
+  std::vector<std::uint32_t> ids;
+  applyOrder(id, order, ids);
+}
+
+}  // namespace wcmps

@@ -1,0 +1,40 @@
+// Particle store as a structure of arrays (DESIGN: flat arrays, sorted by cell).
+// Kinds follow SPEC §4: fluid; wall particles on the boundary (they take part in
+// the pressure calculation); dummy particles behind them (they only fill the
+// kernel support). Later kinds (inflow buffer, storage) keep their numbers.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace wcmps {
+
+using Vec2 = Eigen::Vector2d;
+
+enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2, InflowBuffer = 3, Storage = 4 };
+
+[[nodiscard]] const char* kindName(Kind kind) noexcept;
+
+struct Particles {
+  std::vector<double> x, y;    // position (m)
+  std::vector<double> u, v;    // velocity (m/s)
+  std::vector<double> p;       // pressure (Pa)
+  std::vector<double> n;       // number density, eq. (5)
+  std::vector<Kind> kind;
+  std::vector<std::uint8_t> surface;  // 1 when eq. (22) marks a free-surface particle
+  std::vector<std::uint32_t> id;      // stable across re-sorts
+
+  [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
+  [[nodiscard]] Vec2 position(std::size_t i) const { return {x[i], y[i]}; }
+  [[nodiscard]] Vec2 velocity(std::size_t i) const { return {u[i], v[i]}; }
+  [[nodiscard]] bool isFluid(std::size_t i) const noexcept { return kind[i] == Kind::Fluid; }
+
+  void add(Kind k, const Vec2& position, const Vec2& velocity = Vec2::Zero());
+  void reserve(std::size_t count);
+  [[nodiscard]] std::size_t count(Kind k) const noexcept;
+  // Reorders every array so that new index i holds old index order[i].
+  void permute(const std::vector<std::uint32_t>& order);
+};
+
+}  // namespace wcmps

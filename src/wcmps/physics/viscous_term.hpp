@@ -1,0 +1,26 @@
+// The viscous part of the prediction, SPEC eqs. (2)-(4), (11), (14):
+//   a_visc,i = (2d / (lambda n0)) sum_j nu_ij (u_j - u_i) W(r_ij, r_e,lap),
+// a Laplacian (11) with the pair viscosity nu_ij = (nu_i + nu_j)/2, where
+// nu = nu_molecular + nu_t and nu_t is the Smagorinsky SPS viscosity (3)-(4) from
+// the velocity gradient (9). Wall and dummy particles carry u = 0 (no slip) and
+// take the fluid particle's own viscosity.
+#pragma once
+
+#include "wcmps/sweep_context.hpp"
+
+namespace wcmps {
+
+struct ViscositySettings {
+  double molecular = 1.0e-6;
+  bool sps = true;
+  double smagorinsky = 0.18;
+};
+
+// Fills scratch.nuEff for fluid particles; returns the largest value.
+double computeEffectiveViscosity(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
+                                 const ViscositySettings& s, Scratch& scratch);
+
+// Fills scratch.ax/ay with the viscous acceleration of every fluid particle.
+void viscousAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k, Scratch& scratch);
+
+}  // namespace wcmps

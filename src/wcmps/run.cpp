@@ -1,0 +1,212 @@
+#include "wcmps/run.hpp"
+
+#include "wcmps/io/atomic_file.hpp"
+#include "wcmps/io/probe_writer.hpp"
+#include "wcmps/io/vtk_output.hpp"
+#include "wcmps/scene_builder.hpp"
+
+#include <omp.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <toml++/toml.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace wcmps {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::atomic<bool> stopRequested{false};
+
+double cpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+const char* statusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Ok: return "ok";
+    case RunStatus::Unstable: return "unstable";
+    case RunStatus::Interrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+std::size_t activeParticles(const Particles& ps) { return ps.size() - ps.count(Kind::Storage); }
+
+void writeSummary(const fs::path& dir, const CaseConfig& c, const Solver& solver, const RunResult& r, double cpu,
+                  int threads) {
+  const Particles& ps = solver.particles();
+  toml::table counts;
+  for (Kind k : {Kind::Fluid, Kind::Wall, Kind::Dummy, Kind::InflowBuffer, Kind::Storage})
+    counts.insert(kindName(k), static_cast<std::int64_t>(ps.count(k)));
+  counts.insert("total", static_cast<std::int64_t>(ps.size()));
+  toml::table phases;
+  for (std::size_t i = 0; i < kPhaseNames.size(); ++i) phases.insert(kPhaseNames[i], solver.phaseSeconds(static_cast<Phase>(i)));
+  const double fluidSteps = static_cast<double>(ps.count(Kind::Fluid)) * static_cast<double>(r.steps);
+  toml::table summary{
+      {"case", c.name},
+      {"case_file", fs::absolute(c.file).string()},
+      {"status", statusName(r.status)},
+      {"particles", counts},
+      {"spacing", c.spacing},
+      {"steps", static_cast<std::int64_t>(r.steps)},
+      {"end_time", r.endTime},
+      {"wall_s", r.wallSeconds},
+      {"cpu_s", cpu},
+      {"threads", threads},
+      {"particle_steps_per_s", r.particleStepsPerSecond},
+      {"fluid_particle_steps_per_s", r.wallSeconds > 0.0 ? fluidSteps / r.wallSeconds : 0.0},
+      {"max_density_error", solver.runMaxDensityError()},
+      {"final_density_error", solver.maxDensityError()},
+      {"c0", c.eos.c0},
+      {"dt_last", solver.dt()},
+      {"dt_bound_last", std::string(boundName(solver.dtBound()))},
+      {"phase_seconds", phases},
+  };
+  if (r.instability) {
+    const Instability& bad = *r.instability;
+    summary.insert("instability", toml::table{{"step", static_cast<std::int64_t>(bad.step)},
+                                              {"time", bad.time},
+                                              {"particle", static_cast<std::int64_t>(bad.particle)},
+                                              {"x", bad.position.x()},
+                                              {"y", bad.position.y()},
+                                              {"reason", bad.reason},
+                                              {"last_good_time", solver.lastGoodTime()}});
+  }
+  writeAtomically(dir / "summary.json", [&](const fs::path& temporary) {
+    std::ofstream out(temporary);
+    out << toml::json_formatter{summary} << '\n';
+    out.flush();
+    if (!out) throw OutputError((dir / "summary.json").string() + ": cannot write (disk full?)");
+  });
+}
+
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+  void update(const Solver& s, double endTime, double wall) {
+    if (!enabled_ || wall - last_ < 0.5) return;
+    last_ = wall;
+    const double rate = static_cast<double>(s.steps()) / wall;
+    const double eta = s.time() > 0.0 ? wall * (endTime - s.time()) / s.time() : 0.0;
+    std::fprintf(stderr, "\r  t = %.4f / %.4f s  dt = %.3e  %.0f steps/s  ETA %.0f s   ", s.time(), endTime, s.dt(), rate, eta);
+  }
+  void finish() {
+    if (enabled_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  double last_ = -1.0;
+};
+
+}  // namespace
+
+void requestStop() noexcept { stopRequested.store(true); }
+
+int exitCode(RunStatus s) noexcept {
+  switch (s) {
+    case RunStatus::Ok: return 0;
+    case RunStatus::Unstable: return 3;
+    case RunStatus::Interrupted: return 130;
+  }
+  return 1;
+}
+
+std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
+  const OperatorConstants k = operatorConstants(c);
+  const TimeStep dt = chooseTimeStep(c.timeControl, c.spacing, c.eos.c0, c.viscosity, 0.0);
+  std::ostringstream out;
+  out.precision(6);
+  out << "case            " << c.name << " (" << c.file.string() << ")\n";
+  out << "particles       " << ps.size() << " total:";
+  for (Kind kind : {Kind::Fluid, Kind::Wall, Kind::Dummy}) out << ' ' << kindName(kind) << ' ' << ps.count(kind);
+  out << "\nspacing dl      " << c.spacing << " m\n";
+  out << "r_e             " << c.reDensity << " dl = " << k.reDensity << " m (number density, gradient); "
+      << c.reLaplacian << " dl = " << k.reLaplacian << " m (Laplacian)\n";
+  out << "n0              " << k.density.n0 << " (r_e density), " << k.laplacian.n0 << " (r_e Laplacian)\n";
+  out << "lambda          " << k.laplacian.lambda << " m^2 = " << k.laplacian.lambda / (c.spacing * c.spacing) << " dl^2\n";
+  out << "dummy layers    " << c.dummyLayers << "\n";
+  out << "beta            " << c.beta << "\n";
+  out << "c0              " << c.eos.c0 << " m/s";
+  if (c.uMax) out << " (u_max " << *c.uMax << " m/s x ratio " << c.soundSpeedRatio.value_or(10.0) << ")";
+  out << "\nEOS stiffness   " << c.eos.stiffness() << " Pa (gamma " << c.eos.gamma << ")\n";
+  out << "dt              " << dt.dt << " s, set by the " << boundName(dt.bound) << " bound (Courant "
+      << c.timeControl.courant << ")\n";
+  out << "turbulence      " << (c.sps ? "Smagorinsky SPS, C_s = " + std::to_string(c.smagorinsky) : std::string("none")) << "\n";
+  out << "end time        " << c.endTime << " s, output every " << c.outputInterval << " s, probes every "
+      << c.probeInterval << " s\n";
+  return out.str();
+}
+
+RunResult runCase(const CaseConfig& c, const RunOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const int threads = omp_get_max_threads();
+  RunResult result;
+  result.outDir = options.outDir.empty() ? fs::path("runs") / c.name : options.outDir;
+  std::error_code ec;
+  fs::create_directories(result.outDir, ec);
+  if (ec || !fs::is_directory(result.outDir)) throw OutputError(result.outDir.string() + ": cannot create the output directory: " + ec.message());
+  if (access(result.outDir.c_str(), W_OK) != 0) throw OutputError(result.outDir.string() + ": the output directory is not writable");
+
+  Solver solver(c, buildParticles(c));
+  ParticleSeriesWriter series(result.outDir);
+  ProbeWriter probes(result.outDir / "probes.csv", c.probes);
+  Progress progress(options.progress);
+  const double cpuStart = cpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+
+  series.write(solver.particles(), 0.0);
+  probes.write(0.0, solver.particles(), solver.grid(), solver.constants().reDensity);
+  double nextOutput = c.outputInterval, nextProbe = c.probeInterval;
+  const double eps = 1e-12 * c.endTime;
+  while (solver.time() < c.endTime - eps) {
+    if (stopRequested.load()) {
+      result.status = RunStatus::Interrupted;
+      break;
+    }
+    if (auto bad = solver.step()) {
+      result.status = RunStatus::Unstable;
+      result.instability = bad;
+      break;
+    }
+    if (solver.time() >= nextProbe - eps) {
+      probes.write(solver.time(), solver.particles(), solver.grid(), solver.constants().reDensity);
+      while (nextProbe <= solver.time() + eps) nextProbe += c.probeInterval;
+    }
+    if (solver.time() >= nextOutput - eps || solver.time() >= c.endTime - eps) {
+      series.write(solver.particles(), solver.time());
+      probes.flush();
+      while (nextOutput <= solver.time() + eps) nextOutput += c.outputInterval;
+    }
+    progress.update(solver, c.endTime, wall());
+  }
+  progress.finish();
+  result.wallSeconds = wall();
+  result.steps = solver.steps();
+  result.endTime = solver.time();
+  if (result.status == RunStatus::Unstable) {
+    writeParticlesVtp(result.outDir / "last_good_state.vtp", solver.lastGoodState(), solver.lastGoodTime());
+  } else if (result.status == RunStatus::Interrupted) {
+    series.write(solver.particles(), solver.time());
+  }
+  probes.flush();
+  result.particleStepsPerSecond =
+      result.wallSeconds > 0.0 ? static_cast<double>(activeParticles(solver.particles())) * result.steps / result.wallSeconds : 0.0;
+  writeSummary(result.outDir, c, solver, result, cpuSeconds() - cpuStart, threads);
+  return result;
+}
+
+}  // namespace wcmps

@@ -1,0 +1,43 @@
+// A whole run of a case: particles laid out, the solver stepped to the end time,
+// output every interval, probes, summary.json, and the exits the driver reports:
+// 0 ok, 3 unstable (last good state on disk), 4 output failure, 130 interrupted.
+#pragma once
+
+#include "wcmps/case.hpp"
+#include "wcmps/solver.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace wcmps {
+
+struct RunOptions {
+  std::filesystem::path outDir;  // empty: runs/<case name>
+  int threads = 0;               // 0: OpenMP default
+  bool progress = false;         // a progress line on stderr
+};
+
+enum class RunStatus { Ok, Unstable, Interrupted };
+
+struct RunResult {
+  RunStatus status = RunStatus::Ok;
+  std::filesystem::path outDir;
+  long steps = 0;
+  double endTime = 0.0;
+  double wallSeconds = 0.0;
+  double particleStepsPerSecond = 0.0;
+  std::optional<Instability> instability;
+};
+
+[[nodiscard]] int exitCode(RunStatus s) noexcept;
+
+// Everything `wcmps check` prints: counts by kind, dl, r_e, n0, lambda, c0, dt and its bound.
+[[nodiscard]] std::string describeResolvedCase(const CaseConfig& config, const Particles& ps);
+
+RunResult runCase(const CaseConfig& config, const RunOptions& options);
+
+// Set by SIGINT/SIGTERM; the run loop stops at the end of the step in progress.
+void requestStop() noexcept;
+
+}  // namespace wcmps

@@ -1,0 +1,28 @@
+// Lays a validated case out as particles (SPEC §4, solid walls):
+//  - each wall polyline gets wall particles along it at spacing dl and dummy layers
+//    behind it, layer k at distance k dl along the normal, so the kernel support
+//    of a fluid particle next to the wall is filled; curved walls work the same
+//    way (the offset curve is resampled; where a convex wall folds the offset
+//    onto itself the folded points are dropped);
+//  - fluid blocks fill the lattice (origin + (i, j) dl) on the fluid side of
+//    the walls, at least 0.75 dl from them.
+#pragma once
+
+#include "wcmps/case.hpp"
+#include "wcmps/geometry/polyline.hpp"
+#include "wcmps/particles.hpp"
+
+#include <vector>
+
+namespace wcmps {
+
+// Fluid-side signed distance to the nearest wall: positive on the fluid side.
+[[nodiscard]] double fluidSideDistance(const std::vector<WallSpec>& walls, const Vec2& p);
+
+void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int dummyLayers,
+                      const std::vector<WallSpec>& allWalls);
+void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c);
+
+[[nodiscard]] Particles buildParticles(const CaseConfig& c);
+
+}  // namespace wcmps

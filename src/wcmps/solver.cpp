@@ -1,0 +1,166 @@
+#include "wcmps/solver.hpp"
+
+#include "wcmps/physics/pressure_term.hpp"
+#include "wcmps/scene_builder.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wcmps {
+
+namespace {
+constexpr long kWallCheckInterval = 20;  // steps between the through-the-wall checks
+
+class PhaseTimer {
+ public:
+  PhaseTimer(double& total) : total_(total), start_(omp_get_wtime()) {}
+  ~PhaseTimer() { total_ += omp_get_wtime() - start_; }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& total_;
+  double start_;
+};
+}  // namespace
+
+OperatorConstants operatorConstants(const CaseConfig& c) {
+  OperatorConstants k;
+  k.spacing = c.spacing;
+  k.reDensity = c.reDensityMetres();
+  k.reLaplacian = c.reLaplacianMetres();
+  k.density = latticeConstants(c.spacing, k.reDensity);
+  k.laplacian = latticeConstants(c.spacing, k.reLaplacian);
+  return k;
+}
+
+Solver::Solver(const CaseConfig& config, Particles particles)
+    : config_(config),
+      particles_(std::move(particles)),
+      // Cells one spacing wider than the density radius, so that searches at the
+      // predicted positions (moved < dl/2 in a step) still find every neighbour.
+      grid_(config.domain, std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
+      constants_(operatorConstants(config)),
+      viscosity_{config.viscosity, config.sps, config.smagorinsky} {
+  scratch_.resize(particles_.size());
+  grid_.update(particles_);
+  numberDensityAndPressure();  // so that the state at t = 0 carries n and p
+  lastGood_ = particles_;
+  nuMax_ = config_.viscosity;
+  chooseTimeStep();
+}
+
+std::optional<Instability> Solver::step() {
+  {
+    PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Neighbours)]);
+    grid_.update(particles_);
+  }
+  predict();
+  numberDensityAndPressure();
+  auto failure = correct();
+  time_ += dt_.dt;
+  ++steps_;
+  if (!failure && steps_ % kWallCheckInterval == 0) failure = checkWalls();
+  if (failure) return failure;
+  if (steps_ % kWallCheckInterval == 0) {
+    lastGood_ = particles_;
+    lastGoodTime_ = time_;
+  }
+  chooseTimeStep();
+  return std::nullopt;
+}
+
+void Solver::predict() {
+  PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Prediction)]);
+  nuMax_ = computeEffectiveViscosity(particles_, grid_, constants_, viscosity_, scratch_);
+  viscousAcceleration(particles_, grid_, constants_, scratch_);
+  const auto count = static_cast<long>(grid_.activeCount());
+  const double dt = dt_.dt, gx = config_.gravity.x(), gy = config_.gravity.y();
+  Particles& ps = particles_;
+#pragma omp parallel for schedule(static)
+  for (long il = 0; il < count; ++il) {
+    const auto i = static_cast<std::size_t>(il);
+    if (!ps.isFluid(i)) continue;
+    scratch_.ax[i] += gx;  // kept: the dt bound uses the whole acceleration
+    scratch_.ay[i] += gy;
+    ps.u[i] += dt * scratch_.ax[i];  // (14)-(15): u* = u + dt (visc + g)
+    ps.v[i] += dt * scratch_.ay[i];
+    ps.x[i] += dt * ps.u[i];         // (16): r* = r + dt u*
+    ps.y[i] += dt * ps.v[i];
+  }
+}
+
+void Solver::numberDensityAndPressure() {
+  PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::NumberDensity)]);
+  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, grid_, constants_, config_.eos, config_.beta);
+  runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
+}
+
+std::optional<Instability> Solver::correct() {
+  {
+    PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Pressure)]);
+    pressureAcceleration(particles_, grid_, constants_, config_.density, config_.gradientForm, scratch_);
+  }
+  PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Correction)]);
+  const auto count = static_cast<long>(grid_.activeCount());
+  const double dt = dt_.dt;
+  const double maxSpeed = config_.eos.c0;
+  const double maxStep = 0.5 * config_.spacing;
+  const Box box = config_.domain;
+  Particles& ps = particles_;
+  double accelerationMax = 0.0;
+  long firstBad = std::numeric_limits<long>::max();
+#pragma omp parallel for schedule(static) reduction(max : accelerationMax) reduction(min : firstBad)
+  for (long il = 0; il < count; ++il) {
+    const auto i = static_cast<std::size_t>(il);
+    if (!ps.isFluid(i)) continue;
+    const double du = dt * scratch_.px[i], dv = dt * scratch_.py[i];
+    ps.u[i] += du;  // (17): u^{t+1} = u* - dt/rho grad p
+    ps.v[i] += dv;
+    ps.x[i] += dt * du;  // (17): r^{t+1} = r* + dt (u^{t+1} - u*)
+    ps.y[i] += dt * dv;
+    accelerationMax = std::max(accelerationMax, std::hypot(scratch_.ax[i] + scratch_.px[i], scratch_.ay[i] + scratch_.py[i]));
+    const double speed = std::hypot(ps.u[i], ps.v[i]);
+    const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(speed);
+    if (!finite || speed > maxSpeed || speed * dt > maxStep || !box.contains(ps.x[i], ps.y[i]))
+      firstBad = std::min(firstBad, il);
+  }
+  accelerationMax_ = accelerationMax;
+  if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
+  const auto i = static_cast<std::size_t>(firstBad);
+  const double speed = std::hypot(ps.u[i], ps.v[i]);
+  Instability bad{steps_ + 1, time_ + dt, ps.id[i], ps.position(i), ""};
+  if (!std::isfinite(ps.x[i]) || !std::isfinite(ps.y[i]) || !std::isfinite(speed))
+    bad.reason = "position or velocity is not finite (NaN or inf)";
+  else if (speed > maxSpeed)
+    bad.reason = "speed " + std::to_string(speed) + " m/s exceeds the speed of sound c0 = " + std::to_string(maxSpeed) + " m/s";
+  else if (speed * dt > maxStep)
+    bad.reason = "moved more than half a particle spacing in one step";
+  else
+    bad.reason = "left the domain box";
+  return bad;
+}
+
+std::optional<Instability> Solver::checkWalls() const {
+  const Particles& ps = particles_;
+  const auto count = static_cast<long>(grid_.activeCount());
+  const double limit = -config_.spacing;  // beyond the first dummy layer
+  long firstBad = std::numeric_limits<long>::max();
+#pragma omp parallel for schedule(static) reduction(min : firstBad)
+  for (long il = 0; il < count; ++il) {
+    const auto i = static_cast<std::size_t>(il);
+    if (ps.isFluid(i) && fluidSideDistance(config_.walls, ps.position(i)) < limit) firstBad = std::min(firstBad, il);
+  }
+  if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
+  const auto i = static_cast<std::size_t>(firstBad);
+  return Instability{steps_, time_, ps.id[i], ps.position(i), "fluid particle went through a wall"};
+}
+
+void Solver::chooseTimeStep() {
+  dt_ = wcmps::chooseTimeStep(config_.timeControl, config_.spacing, config_.eos.c0, nuMax_, accelerationMax_);
+}
+
+}  // namespace wcmps

@@ -1,0 +1,81 @@
+// The fully explicit WC-MPS time step, SPEC §3 (eqs. 14-17, 20-22), and its
+// control (21). step() reads as the algorithm:
+//   neighbours -> predict (viscosity + gravity) -> number density and pressure at
+//   the predicted positions -> correct (pressure gradient) -> stability -> dt.
+#pragma once
+
+#include "wcmps/case.hpp"
+#include "wcmps/neighbours.hpp"
+#include "wcmps/particles.hpp"
+#include "wcmps/physics/viscous_term.hpp"
+#include "wcmps/sweep_context.hpp"
+#include "wcmps/time_step.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace wcmps {
+
+struct Instability {
+  long step = 0;
+  double time = 0.0;
+  std::uint32_t particle = 0;  // stable particle id
+  Vec2 position{0.0, 0.0};
+  std::string reason;
+};
+
+enum class Phase { Neighbours, Prediction, NumberDensity, Pressure, Correction, Boundaries, Count };
+inline constexpr std::array<const char*, static_cast<std::size_t>(Phase::Count)> kPhaseNames{
+    "neighbours", "prediction", "number_density", "pressure", "correction", "boundaries"};
+
+class Solver {
+ public:
+  Solver(const CaseConfig& config, Particles particles);
+
+  // One time step; returns the instability if the new state is not physical (the
+  // state then holds the failed step; lastGoodState() the state before it).
+  std::optional<Instability> step();
+
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] long steps() const noexcept { return steps_; }
+  [[nodiscard]] double dt() const noexcept { return dt_.dt; }
+  [[nodiscard]] TimeStepBound dtBound() const noexcept { return dt_.bound; }
+  [[nodiscard]] const Particles& particles() const noexcept { return particles_; }
+  [[nodiscard]] const Particles& lastGoodState() const noexcept { return lastGood_; }
+  [[nodiscard]] double lastGoodTime() const noexcept { return lastGoodTime_; }
+  [[nodiscard]] const NeighbourGrid& grid() const noexcept { return grid_; }
+  [[nodiscard]] const OperatorConstants& constants() const noexcept { return constants_; }
+  [[nodiscard]] double maxDensityError() const noexcept { return maxDensityError_; }
+  [[nodiscard]] double runMaxDensityError() const noexcept { return runMaxDensityError_; }
+  [[nodiscard]] double phaseSeconds(Phase p) const noexcept { return phaseSeconds_[static_cast<std::size_t>(p)]; }
+
+ private:
+  void predict();                  // (14)-(16)
+  void numberDensityAndPressure(); // (5), (20), (22)
+  std::optional<Instability> correct();  // (17) and the per-particle stability checks
+  std::optional<Instability> checkWalls() const;
+  void chooseTimeStep();           // (21) and the viscous / acceleration bounds
+
+  const CaseConfig& config_;
+  Particles particles_;
+  Particles lastGood_;
+  double lastGoodTime_ = 0.0;
+  NeighbourGrid grid_;
+  OperatorConstants constants_;
+  ViscositySettings viscosity_;
+  Scratch scratch_;
+  TimeStep dt_;
+  double time_ = 0.0;
+  long steps_ = 0;
+  double nuMax_ = 0.0;
+  double accelerationMax_ = 0.0;
+  double maxDensityError_ = 0.0;
+  double runMaxDensityError_ = 0.0;
+  std::array<double, static_cast<std::size_t>(Phase::Count)> phaseSeconds_{};
+};
+
+// The operator constants of a case (n0, lambda on the initial lattice, eq. 12).
+[[nodiscard]] OperatorConstants operatorConstants(const CaseConfig& config);
+
+}  // namespace wcmps

@@ -1,0 +1,31 @@
+// What every particle sweep of a time step needs: the particles, the neighbour
+// grid and the constants of the operators (SPEC §2).
+#pragma once
+
+#include "wcmps/lattice_constants.hpp"
+#include "wcmps/neighbours.hpp"
+#include "wcmps/particles.hpp"
+
+#include <vector>
+
+namespace wcmps {
+
+struct OperatorConstants {
+  double spacing = 0.0;
+  double reDensity = 0.0;    // m, number density / gradient / divergence
+  double reLaplacian = 0.0;  // m
+  LatticeConstants density;    // n0 at reDensity
+  LatticeConstants laplacian;  // n0 and lambda at reLaplacian
+};
+
+// Per-step scratch arrays, sized once, reused every step.
+struct Scratch {
+  std::vector<double> ax, ay;  // prediction: viscous + gravity acceleration
+  std::vector<double> px, py;  // correction: pressure acceleration
+  std::vector<double> nuEff;   // molecular + eddy viscosity, m^2/s
+  void resize(std::size_t n) {
+    for (auto* a : {&ax, &ay, &px, &py, &nuEff}) a->resize(n);
+  }
+};
+
+}  // namespace wcmps
