@@ -55,7 +55,9 @@ struct CaseConfig {
   double reDensity = 2.1;    // in spacings: number density, gradient, divergence
   double reLaplacian = 3.1;  // in spacings: Laplacian
   double beta = 0.97;
-  PressureGradientForm gradientForm = PressureGradientForm::Minimum;
+  // Symmetric by default: in the still tank the Minimum form keeps injecting
+  // energy and the plain Difference form blows up (mpsCases/README.md, measured).
+  PressureGradientForm gradientForm = PressureGradientForm::Symmetric;
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e
 
   // equation of state (c0 resolved from c0 or u_max x ratio)

@@ -45,7 +45,7 @@ void readMps(TableReader t, CaseConfig& c) {
     if (value > 10.0) t.fail(key, "r_e above 10 spacings is not a sensible MPS radius");
   }
   c.beta = t.openInterval("beta", 0.0, 1.0, 0.97);
-  const std::string form = t.string("pressure_gradient", "min", {"min", "difference", "symmetric"});
+  const std::string form = t.string("pressure_gradient", "symmetric", {"symmetric", "min", "difference"});
   c.gradientForm = form == "min"        ? PressureGradientForm::Minimum
                    : form == "symmetric" ? PressureGradientForm::Symmetric
                                          : PressureGradientForm::Difference;
