@@ -5,9 +5,13 @@
 #include "wcmps/io/atomic_file.hpp"
 #include "wcmps/run.hpp"
 #include "wcmps/scene_builder.hpp"
+#include "wcmps/solver.hpp"
+
+#include <omp.h>
 
 #include <boost/program_options.hpp>
 
+#include <array>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -27,6 +31,7 @@ const char* kUsage =
     "commands:\n"
     "  run CASE.toml     run a case (wcmps run --help for options)\n"
     "  check CASE.toml   validate a case and print the resolved run\n"
+    "  bench CASE.toml   time a number of steps without output (particle-steps/s, phases)\n"
     "\n"
     "Case files are documented key by key in mpsCases/README.md.\n";
 
@@ -100,6 +105,42 @@ int commandRun(const std::vector<std::string>& args) {
   return wcmps::exitCode(r.status);
 }
 
+// Steps the case without writing anything and prints one line of figures.
+int commandBench(const std::vector<std::string>& args) {
+  CaseArguments a;
+  long steps = 200;
+  int threads = 0;
+  po::options_description visible = caseOptions(a);
+  visible.add_options()("steps", po::value(&steps), "time steps to measure (default 200)")(
+      "threads", po::value(&threads), "OpenMP threads (default: all cores)");
+  if (!parse(args, visible, a, "bench")) return 0;
+  if (steps <= 0 || threads < 0) throw po::error("--steps and --threads must be positive");
+  const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
+  if (threads > 0) omp_set_num_threads(threads);
+  wcmps::Solver solver(config, wcmps::buildParticles(config));
+  for (int warm = 0; warm < 5; ++warm) solver.step();  // first touches, caches
+  std::array<double, static_cast<std::size_t>(wcmps::Phase::Count)> before{};
+  for (std::size_t p = 0; p < before.size(); ++p) before[p] = solver.phaseSeconds(static_cast<wcmps::Phase>(p));
+  const double start = omp_get_wtime();
+  for (long s = 0; s < steps; ++s) {
+    if (auto bad = solver.step()) {
+      std::cerr << "wcmps bench: unstable at step " << bad->step << ": " << bad->reason << '\n';
+      return 3;
+    }
+  }
+  const double wall = omp_get_wtime() - start;
+  const auto& ps = solver.particles();
+  const std::size_t particles = ps.size() - ps.count(wcmps::Kind::Storage);
+  std::cout << "particles=" << particles << " fluid=" << ps.count(wcmps::Kind::Fluid) << " threads=" << omp_get_max_threads()
+            << " steps=" << steps << " wall_s=" << wall
+            << " particle_steps_per_s=" << static_cast<double>(particles) * steps / wall
+            << " fluid_particle_steps_per_s=" << static_cast<double>(ps.count(wcmps::Kind::Fluid)) * steps / wall;
+  for (std::size_t p = 0; p < before.size(); ++p)
+    std::cout << ' ' << wcmps::kPhaseNames[p] << "_s=" << solver.phaseSeconds(static_cast<wcmps::Phase>(p)) - before[p];
+  std::cout << '\n';
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +157,7 @@ int main(int argc, char** argv) {
     }
     if (command == "run") return commandRun(args);
     if (command == "check") return commandCheck(args);
+    if (command == "bench") return commandBench(args);
     std::cerr << "wcmps: unknown command '" << command << "'\n" << kUsage;
     return kBadInput;
   } catch (const wcmps::CaseError& e) {
