@@ -1,0 +1,66 @@
+// A 2D multi-block layout of a scene's fluid domain (SPEC §5, Geometry; the VOF side of
+// the paired study): quadrilateral blocks over the bed, their curved edges and the named
+// boundary sides. Each bed type builds its own layout (BedCurve::blockLayout); the
+// blockMesh writer only extrudes it one cell in z and prints it, so the topology lives
+// with the geometry it is fitted to and the writer stays a plain formatter.
+#pragma once
+
+#include "wcmps/geometry/polyline.hpp"
+
+#include <array>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace wcmps::geometry {
+
+struct BlockLayout {
+  // Corners counter-clockwise seen from +z, starting at the block's local origin, so that
+  // corners[0] -> corners[1] is the block's local x direction; nx cells along it and ny
+  // along corners[1] -> corners[2]. Opposite sides share a count, and so must the two
+  // blocks on either side of an internal side.
+  struct Block {
+    std::array<int, 4> corners;
+    int nx;
+    int ny;
+  };
+  // A curved side between two vertices: the polyline strictly between them.
+  struct Edge {
+    int from;
+    int to;
+    std::vector<Vec2> interior;
+  };
+  // A block side from vertex `from` to vertex `to`, traversed with the domain on the left
+  // (the counter-clockwise order of the block's corners), which is what fixes an outward
+  // normal when it is extruded.
+  struct Side {
+    int from;
+    int to;
+  };
+  struct Patch {
+    std::string name;
+    std::string type;  // patch, wall (OpenFOAM patch types)
+    std::vector<Side> sides;
+  };
+
+  std::vector<Vec2> vertices;
+  std::vector<Block> blocks;
+  std::vector<Edge> edges;
+  std::vector<Patch> patches;
+
+  [[nodiscard]] long cellCount() const;
+};
+
+// Cells along a chain of opposite block sides: the mean side length over the cell size,
+// rounded, at least one, so that cells are as near square as one shared count allows.
+[[nodiscard]] int cellsAlong(std::initializer_list<double> sideLengths, double cellSize);
+
+// An internal block side leaving bed point `from` at `heading` (radians from +x) and
+// bending on a circular arc of radius `radius` until vertical, then going straight up to
+// y = yTop. Starting along the bisector of the fluid angle at the bed keeps the corner
+// cells of both neighbouring blocks well shaped, and ending vertical keeps the blocks
+// above from fanning out. Returned from `from` to the top point, both included, the arc
+// sampled with no chord longer than maxSegment (and at least 8 chords).
+[[nodiscard]] Polyline bentDivider(const Vec2& from, double heading, double radius, double yTop, double maxSegment);
+
+}  // namespace wcmps::geometry

@@ -1,0 +1,72 @@
+// The block layout of the WES ogee scene (SPEC §5); see WesOgee::blockLayout.
+//
+//   G2 ---------- Ktop ----------- Ttop --------------------- Etop     y = yTop
+//   |     B1      /       B2        \            B3             |
+//   G1 --------- K  (crest) . . . .  T ------------------------ EL     y = y_t
+//   |     B0     |                    \           B4            |
+//   F0 --------- F1 (face foot)        W (toe) ---------------- E      y = -H_p
+//
+// K is the R3/R2 joint, just above the face top: the face and the tiny R3 arc stay in
+// B0's right side, and the fluid angle at K (180 degrees, split as about 59/61/61) is
+// far better shared than at the face top itself, where the bed is vertical and B2 would
+// get a zero angle.
+#include "wcmps/geometry/wes_ogee.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wcmps::geometry {
+
+namespace {
+std::vector<Vec2> interiorOf(const Polyline& line) { return {line.points.begin() + 1, line.points.end() - 1}; }
+double headingOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+}  // namespace
+
+BlockLayout WesOgee::blockLayout(double yTop, double cellSize, double maxSegment) const {
+  if (!(yTop > 0.0)) throw std::invalid_argument("WesOgee::blockLayout: the top must be above the crest apex (y = 0)");
+  const double pi = std::acos(-1.0);
+  const Vec2 k = joint(kR3R2);
+  const Vec2 t = joint(kTangent);
+
+  // Dividers on the bisector of the fluid angle above the horizontal block side: at K
+  // between the bed heading and -x, at T between +x and the reversed bed heading.
+  const double headingK = 0.5 * (headingOf(pieces()[kR3R2]->tangent(0.0)) + pi);
+  const double headingT = 0.5 * (headingOf(-pieces()[kTangent]->tangent(0.0)));
+  const Polyline dividerK = bentDivider(k, headingK, 0.5 * (yTop - k.y()), yTop, maxSegment);
+  const Polyline dividerT = bentDivider(t, headingT, 0.5 * (yTop - t.y()), yTop, maxSegment);
+  const Vec2 kTop = dividerK.points.back();
+  const Vec2 tTop = dividerT.points.back();
+  if (!(kTop.x() > xMin() && tTop.x() < xMax()))
+    throw std::invalid_argument("WesOgee::blockLayout: the domain is too short for its height");
+
+  const Polyline faceSide = bedPolyline(maxSegment, kFaceFoot, kR3R2);
+  const Polyline crestSide = bedPolyline(maxSegment, kR3R2, kTangent);
+
+  BlockLayout layout;
+  layout.vertices = {joint(kFloorStart), joint(kFaceFoot), k,  {xMin(), k.y()}, {xMin(), yTop}, kTop,
+                     t,                  tTop,             joint(kToe), joint(kApronEnd), {xMax(), t.y()}, {xMax(), yTop}};
+  const auto& v = layout.vertices;
+  const int nxUp = cellsAlong({v[1].x() - v[0].x(), v[2].x() - v[3].x(), v[5].x() - v[4].x()}, cellSize);
+  const int nyLow = cellsAlong({v[3].y() - v[0].y(), faceSide.length()}, cellSize);
+  const int nyTop = cellsAlong({yTop - k.y(), dividerK.length(), dividerT.length(), yTop - t.y()}, cellSize);
+  const int nxCrest = cellsAlong({crestSide.length(), tTop.x() - kTop.x()}, cellSize);
+  const int nxDown = cellsAlong({xMax() - t.x(), xMax() - tTop.x(), xMax() - v[8].x()}, cellSize);
+  const int nyChute = cellsAlong({(t - v[8]).norm(), t.y() - v[9].y()}, cellSize);
+
+  layout.blocks = {{{0, 1, 2, 3}, nxUp, nyLow},
+                   {{3, 2, 5, 4}, nxUp, nyTop},
+                   {{2, 6, 7, 5}, nxCrest, nyTop},
+                   {{6, 10, 11, 7}, nxDown, nyTop},
+                   {{8, 9, 10, 6}, nxDown, nyChute}};
+  layout.edges = {{1, 2, interiorOf(faceSide)},
+                  {2, 6, interiorOf(crestSide)},
+                  {2, 5, interiorOf(dividerK)},
+                  {6, 7, interiorOf(dividerT)}};
+  layout.patches = {{"inlet", "patch", {{4, 3}, {3, 0}}},
+                    {"outlet", "patch", {{9, 10}, {10, 11}}},
+                    {"bed", "wall", {{0, 1}, {1, 2}, {2, 6}, {6, 8}, {8, 9}}},
+                    {"atmosphere", "patch", {{5, 4}, {7, 5}, {11, 7}}}};
+  return layout;
+}
+
+}  // namespace wcmps::geometry

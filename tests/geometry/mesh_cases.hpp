@@ -1,0 +1,34 @@
+// Coarse blockMesh specs of the three SPEC §5 scenes for the tests: a few thousand cells
+// each, so blockMesh and checkMesh take seconds. The top of the domain is about 3 H_d
+// above the ogee crests (the upstream level is 0.75 to 1.5 H_d above them) and 0.5 m
+// above the hump's crest (the upstream level is 0.147 m above it at most).
+#pragma once
+
+#include "ogee_cases.hpp"
+#include "wcmps/geometry/block_mesh_dict.hpp"
+#include "wcmps/geometry/hump.hpp"
+
+#include <memory>
+#include <ostream>
+#include <string>
+
+namespace wcmps::geometry::test {
+
+struct MeshCase {
+  std::string name;
+  std::shared_ptr<const BedCurve> bed;
+  double yTop;
+  double cellSize;
+
+  [[nodiscard]] BlockMeshSpec spec() const { return {*bed, yTop, cellSize, cellSize}; }
+};
+
+inline void PrintTo(const MeshCase& c, std::ostream* os) { *os << c.name; }
+
+inline std::vector<MeshCase> meshCases() {
+  return {{"ogee45", std::make_shared<WesOgee>(ogee45()), 0.15, 0.005},
+          {"ogee60", std::make_shared<WesOgee>(ogee60()), 0.15, 0.015},
+          {"hump", std::make_shared<Hump>(), 0.80, 0.03}};
+}
+
+}  // namespace wcmps::geometry::test
