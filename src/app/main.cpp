@@ -1,7 +1,8 @@
 // The `wcmps` driver: run, check (and, with the scenes, geometry) a case file.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (file, key, line named; nothing
-// written), 3 unstable run, 4 output failure, 130 interrupted.
+// written), 3 unstable run, 4 output failure, 5 storage pool exhausted, 130 interrupted.
 #include "wcmps/case_loader.hpp"
+#include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
 #include "wcmps/run.hpp"
 #include "wcmps/scene_builder.hpp"
@@ -11,6 +12,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <array>
 #include <csignal>
 #include <cstdio>
@@ -32,6 +34,8 @@ const char* kUsage =
     "  run CASE.toml     run a case (wcmps run --help for options)\n"
     "  check CASE.toml   validate a case and print the resolved run\n"
     "  bench CASE.toml   time a number of steps without output (particle-steps/s, phases)\n"
+    "  geometry CASE.toml --blockmesh | --csv\n"
+    "                    print the scene's system/blockMeshDict, or its bed curve as x,y CSV\n"
     "\n"
     "Case files are documented key by key in mpsCases/README.md.\n";
 
@@ -100,9 +104,40 @@ int commandRun(const std::vector<std::string>& args) {
               << " at (" << bad.position.x() << ", " << bad.position.y() << "): " << bad.reason
               << "\nwcmps: last good state written to " << (r.outDir / "last_good_state.vtp").string() << '\n';
   }
+  if (!r.failure.empty()) std::cerr << "wcmps: run stopped at t = " << r.endTime << " s: " << r.failure << '\n';
   std::cout << "wcmps: " << config.name << ": " << r.steps << " steps to t = " << r.endTime << " s in " << r.wallSeconds
             << " s (" << r.particleStepsPerSecond << " particle-steps/s); output in " << r.outDir.string() << '\n';
   return wcmps::exitCode(r.status);
+}
+
+// The scene's bed for the other consumers: the blockMeshDict of the VOF case, or the
+// bed curve as CSV (the same points the MPS wall particles are laid on).
+int commandGeometry(const std::vector<std::string>& args) {
+  CaseArguments a;
+  double cellSize = 0.0;
+  po::options_description visible = caseOptions(a);
+  visible.add_options()("blockmesh", "print system/blockMeshDict for interFoam (one cell thick, patches inlet, outlet, bed, atmosphere, frontAndBack)")(
+      "csv", "print the bed curve as x,y (m)")("cell-size", po::value(&cellSize), "override mesh.cell_size (m)");
+  std::vector<std::string> flags;
+  for (const auto& arg : args) flags.push_back(arg);
+  const bool blockMesh = std::find(flags.begin(), flags.end(), "--blockmesh") != flags.end();
+  const bool csv = std::find(flags.begin(), flags.end(), "--csv") != flags.end();
+  if (!parse(args, visible, a, "geometry")) return 0;
+  if (blockMesh == csv) throw po::error("wcmps geometry: give exactly one of --blockmesh and --csv");
+  const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
+  if (!config.bed) throw wcmps::CaseError(a.file + ": key 'bed': the case has no [bed] to describe");
+  if (csv) {
+    const auto line = config.bed->bedPolyline(0.25 * config.spacing);
+    std::printf("x,y\n");
+    for (const auto& p : line.points) std::printf("%.9f,%.9f\n", p.x(), p.y());
+    return 0;
+  }
+  if (!config.mesh) throw wcmps::CaseError(a.file + ": key 'mesh': --blockmesh needs a [mesh] table (cell_size, top)");
+  if (cellSize < 0.0) throw po::error("--cell-size must be positive");
+  const double cell = cellSize > 0.0 ? cellSize : config.mesh->cellSize;
+  const double thickness = cellSize > 0.0 ? cell : config.mesh->thickness;
+  wcmps::geometry::writeBlockMeshDict(std::cout, wcmps::geometry::BlockMeshSpec{*config.bed, config.mesh->top, cell, thickness});
+  return 0;
 }
 
 // Steps the case without writing anything and prints one line of figures.
@@ -158,6 +193,7 @@ int main(int argc, char** argv) {
     if (command == "run") return commandRun(args);
     if (command == "check") return commandCheck(args);
     if (command == "bench") return commandBench(args);
+    if (command == "geometry") return commandGeometry(args);
     std::cerr << "wcmps: unknown command '" << command << "'\n" << kUsage;
     return kBadInput;
   } catch (const wcmps::CaseError& e) {

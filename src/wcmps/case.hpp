@@ -2,11 +2,14 @@
 // (documented key by key in mpsCases/README.md). SI units throughout.
 #pragma once
 
+#include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/neighbours.hpp"
 #include "wcmps/physics/eos.hpp"
 #include "wcmps/time_step.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,11 +32,57 @@ struct FluidBlock {
   Vec2 min{0.0, 0.0};
   Vec2 max{0.0, 0.0};
   Vec2 velocity{0.0, 0.0};
+  bool clipToWalls = false;  // the block may reach behind walls; only the fluid side is filled
+  bool hydrostatic = false;  // start with the hydrostatic pressure of the block's top (p only)
 };
 
 struct Probe {
   std::string name;
   Vec2 position{0.0, 0.0};
+};
+
+// Open boundaries, SPEC §4 (particle recycling). x runs downstream.
+enum class InletType { None, Buffer, Fixed };
+enum class InletMode { DepthVelocity, Discharge };
+enum class InletProfile { Uniform, Power };
+enum class OutletType { None, Free, Depth };
+
+struct InletSpec {
+  InletType type = InletType::None;
+  InletMode mode = InletMode::DepthVelocity;
+  InletProfile profile = InletProfile::Uniform;
+  double x = 0.0;         // inner edge: particles downstream of it are fluid
+  double bed = 0.0;       // y of the bed at the inlet; rows at bed + k dl
+  double depth = 0.0;     // m (initial depth in discharge mode)
+  double velocity = 0.0;  // m/s, depth-and-velocity mode (mean over the depth)
+  double discharge = 0.0; // m^2/s, discharge mode
+  double powerExponent = 7.0;  // u ~ (y/h)^(1/m) for the power profile
+  int layers = 0;              // buffer length / fixed inlet thickness in spacings
+  double depthGaugeOffset = 0.0;  // discharge mode: depth measured this far downstream (m)
+  double depthRelaxation = 0.1;   // s, discharge mode: time constant of the depth update
+};
+
+struct OutletSpec {
+  OutletType type = OutletType::None;
+  double x = 0.0;       // outlet plane (free) or outlet wall (depth)
+  double sinkY = -INFINITY;  // free: particles below this also leave (a falling nappe)
+  double bed = 0.0;     // depth: y of the bed at the outlet
+  double depth = 0.0;   // depth: the prescribed outlet depth
+};
+
+// A free-surface elevation gauge: the top of the fluid at station x, in probes.csv
+// as NAME.eta (m, the top fluid particle + dl/2; empty when the station is dry).
+struct Gauge {
+  std::string name;
+  double x = 0.0;
+};
+
+// The OpenFOAM side of a scene with a [bed]: `wcmps geometry --blockmesh` writes the
+// mesh of the same bed (SPEC §6: one geometry feeds both methods).
+struct MeshSpec {
+  double cellSize = 0.0;   // m, the medium mesh
+  double top = 0.0;        // y of the atmosphere patch
+  double thickness = 0.0;  // one cell in z
 };
 
 struct CaseConfig {
@@ -71,9 +120,16 @@ struct CaseConfig {
   double outputInterval = 0.0;
   double probeInterval = 0.0;
 
+  std::shared_ptr<const geometry::BedCurve> bed;  // [bed]: also the first wall
+  std::optional<MeshSpec> mesh;
   std::vector<WallSpec> walls;
   std::vector<FluidBlock> fluid;
   std::vector<Probe> probes;
+  std::vector<Gauge> gauges;
+  std::optional<std::pair<double, double>> averagingWindow;  // [averaging]: the quasi-steady window
+  InletSpec inlet;
+  OutletSpec outlet;
+  long storageParticles = 0;  // size of the storage pool
   Box domain;  // particles leaving it make the run unstable
 
   [[nodiscard]] double reDensityMetres() const noexcept { return reDensity * spacing; }

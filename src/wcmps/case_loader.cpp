@@ -1,5 +1,9 @@
 #include "wcmps/case_loader.hpp"
 
+#include "wcmps/boundaries/outflow.hpp"
+#include "wcmps/scene_bed.hpp"
+#include "wcmps/scene_builder.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -104,11 +108,20 @@ void readFluid(std::vector<TableReader> tables, CaseConfig& c, const Box& walls)
     b.min = t.vec2("min");
     b.max = t.vec2("max");
     b.velocity = t.vec2("velocity", Vec2::Zero());
+    b.clipToWalls = t.boolean("clip_to_walls", false);
+    b.hydrostatic = t.boolean("hydrostatic", false);
     if (!(b.max.x() > b.min.x() && b.max.y() > b.min.y())) t.fail("max", "the fluid block must have max > min in x and y");
+    // Fluid outside the walls: any part of the block on the solid side of a wall
+    // (sampled on a 21 x 21 grid), or beyond the walls' horizontal extent.
     const double tol = 1e-9 + 0.5 * c.spacing;
-    if (b.min.x() < walls.min.x() - tol || b.max.x() > walls.max.x() + tol || b.min.y() < walls.min.y() - tol ||
-        b.max.y() > walls.max.y() + tol)
-      t.fail("min", "fluid outside the walls: the block must lie within the walls' extent");
+    if (b.min.x() < walls.min.x() - tol || b.max.x() > walls.max.x() + tol)
+      t.fail("min", "fluid outside the walls: the block reaches beyond the walls' extent in x");
+    for (int a = 0; a <= 20 && !b.clipToWalls; ++a)
+      for (int k = 0; k <= 20; ++k) {
+        const Vec2 q = b.min + (b.max - b.min).cwiseProduct(Vec2(a / 20.0, k / 20.0));
+        if (fluidSideDistance(c.walls, q) < -tol)
+          t.fail("min", "fluid outside the walls: part of the block lies behind a wall (the solid side)");
+      }
     t.finish();
     c.fluid.push_back(b);
   }
@@ -127,6 +140,68 @@ void readProbes(std::vector<TableReader> tables, CaseConfig& c) {
   }
 }
 
+void readInlet(TableReader t, CaseConfig& c) {
+  InletSpec& in = c.inlet;
+  const std::string type = t.string("type", "none", {"none", "buffer", "fixed"});
+  in.type = type == "buffer" ? InletType::Buffer : type == "fixed" ? InletType::Fixed : InletType::None;
+  if (in.type == InletType::None) {
+    t.finish();
+    return;
+  }
+  in.x = t.number("x");
+  in.bed = t.number("bed");
+  in.mode = t.string("mode", "depth", {"depth", "discharge"}) == "depth" ? InletMode::DepthVelocity : InletMode::Discharge;
+  in.depth = t.positive("depth");
+  if (in.depth < c.spacing) t.fail("depth", "the inlet depth must be at least one particle spacing");
+  if (in.mode == InletMode::DepthVelocity) {
+    in.velocity = t.positive("velocity");
+    in.discharge = in.velocity * in.depth;
+  } else {
+    in.discharge = t.positive("discharge");
+    in.velocity = in.discharge / in.depth;
+    if (in.type == InletType::Fixed) t.fail("mode", "the fixed-particle inlet takes a depth and a velocity (mode = \"depth\")");
+  }
+  in.profile = t.string("profile", "uniform", {"uniform", "power"}) == "uniform" ? InletProfile::Uniform : InletProfile::Power;
+  in.powerExponent = t.positive("power_exponent", 7.0);
+  in.layers = static_cast<int>(t.integer("layers", 1, 20, static_cast<long>(std::ceil(c.reLaplacian - 1e-9))));
+  in.depthGaugeOffset = t.positive("depth_gauge_offset", 5.0 * c.spacing);
+  in.depthRelaxation = t.positive("depth_relaxation", 0.1);
+  t.finish();
+}
+
+void readOutlet(TableReader t, CaseConfig& c) {
+  OutletSpec& out = c.outlet;
+  const std::string type = t.string("type", "none", {"none", "free", "depth"});
+  out.type = type == "free" ? OutletType::Free : type == "depth" ? OutletType::Depth : OutletType::None;
+  if (out.type == OutletType::None) {
+    t.finish();
+    return;
+  }
+  out.x = t.number("x");
+  if (c.inlet.type != InletType::None && !(out.x > c.inlet.x + 2.0 * c.spacing))
+    t.fail("x", "the outlet must lie downstream of the inlet (outlet.x > inlet.x)");
+  if (out.type == OutletType::Free) {
+    out.sinkY = t.number("sink_y", -INFINITY);
+  } else {
+    out.bed = t.number("bed");
+    out.depth = t.positive("depth");
+  }
+  t.finish();
+}
+
+void readGauges(std::vector<TableReader> tables, CaseConfig& c) {
+  for (auto& t : tables) {
+    Gauge g;
+    g.name = t.string("name");
+    if (g.name.empty() || g.name.find_first_of(",\" \t\n") != std::string::npos)
+      t.fail("name", "gauge names are non-empty and hold no commas, quotes or spaces (they name CSV columns)");
+    g.x = t.number("x");
+    if (g.x < c.domain.min.x() || g.x > c.domain.max.x()) t.fail("x", "gauge outside the domain");
+    t.finish();
+    c.gauges.push_back(g);
+  }
+}
+
 double estimatedParticles(const CaseConfig& c) {
   double count = 0.0;
   for (const auto& b : c.fluid) count += (b.max - b.min).prod() / (c.spacing * c.spacing);
@@ -135,7 +210,7 @@ double estimatedParticles(const CaseConfig& c) {
     for (std::size_t i = 1; i < w.points.size(); ++i) length += (w.points[i] - w.points[i - 1]).norm();
     count += (length / c.spacing + 2.0) * (1.0 + c.dummyLayers);
   }
-  return count;
+  return count + static_cast<double>(c.storageParticles);
 }
 
 }  // namespace
@@ -159,20 +234,55 @@ CaseConfig loadCase(const std::string& file, const std::vector<std::string>& ove
   readEos(top.table("eos"), c);
   readTime(top.table("time"), c);
   readWalls(top.tableArray("walls"), c);
-  if (c.walls.empty()) top.fail("walls", "at least one [[walls]] polyline is required");
+  readBed(top.table("bed"), c);
+  readMesh(top.table("mesh"), c);
+  if (c.walls.empty()) top.fail("walls", "at least one [[walls]] polyline (or a [bed]) is required");
   const Box wallBox = boundingBox(c.walls);
   readFluid(top.tableArray("fluid"), c, wallBox);
   if (c.fluid.empty()) top.fail("fluid", "at least one [[fluid]] block is required");
+  readInlet(top.table("inlet"), c);
+  readOutlet(top.table("outlet"), c);
+  // The outlet wall stands three outlet depths high, whatever the other walls do.
+  if (c.outlet.type == OutletType::Depth) c.walls.push_back(outletWall(c.outlet, c.outlet.bed + 3.0 * c.outlet.depth));
+  TableReader storage = top.table("storage");
+  {
+    double fluidEstimate = 0.0;
+    for (const auto& b : c.fluid) fluidEstimate += (b.max - b.min).prod() / (c.spacing * c.spacing);
+    const bool open = c.inlet.type != InletType::None || c.outlet.type != OutletType::None;
+    const long fallback = open ? std::max(2000L, static_cast<long>(0.5 * fluidEstimate)) : 0L;
+    c.storageParticles = storage.integer("particles", 0, static_cast<long>(kMaxParticles), fallback);
+    if (c.inlet.type != InletType::None && c.storageParticles == 0)
+      storage.fail("particles", "an inlet needs a storage pool to draw particles from");
+    storage.finish();
+  }
 
   // The domain: the walls' extent with their dummy layers, plus room to splash
   // upward; leaving it is an instability.
   TableReader domain = top.table("domain");
   const double margin = (c.dummyLayers + 2) * c.spacing;
-  c.domain.min = domain.vec2("min", wallBox.min - Vec2::Constant(margin));
-  c.domain.max = domain.vec2("max", Vec2(wallBox.max.x() + margin, wallBox.max.y() + std::max(margin, 0.5 * (wallBox.max.y() - wallBox.min.y()))));
+  Box room = wallBox;  // the walls, and the open boundaries' zones
+  if (c.inlet.type != InletType::None) {
+    room.min.x() = std::min(room.min.x(), c.inlet.x - (c.inlet.layers + 1) * c.spacing);
+    room.max.y() = std::max(room.max.y(), c.inlet.bed + 2.0 * c.inlet.depth);
+  }
+  if (c.outlet.type != OutletType::None) {
+    room.max.x() = std::max(room.max.x(), c.outlet.x + c.spacing);
+    if (std::isfinite(c.outlet.sinkY)) room.min.y() = std::min(room.min.y(), c.outlet.sinkY - c.spacing);
+  }
+  c.domain.min = domain.vec2("min", room.min - Vec2::Constant(margin));
+  c.domain.max = domain.vec2("max", Vec2(room.max.x() + margin, room.max.y() + std::max(margin, 0.5 * (room.max.y() - room.min.y()))));
   if (!(c.domain.max.x() > c.domain.min.x() && c.domain.max.y() > c.domain.min.y())) domain.fail("max", "must exceed domain.min");
   domain.finish();
   readProbes(top.tableArray("probes"), c);
+  readGauges(top.tableArray("gauges"), c);
+  TableReader averaging = top.table("averaging");
+  if (averaging.has("start") || averaging.has("end")) {
+    const double start = averaging.number("start"), end = averaging.number("end", c.endTime);
+    if (!(start >= 0.0 && end > start && end <= c.endTime + 1e-12))
+      averaging.fail("start", "the averaging window needs 0 <= start < end <= time.end_time");
+    c.averagingWindow = std::pair{start, end};
+  }
+  averaging.finish();
   top.finish();
 
   const double cells = (c.domain.max - c.domain.min).prod() / std::pow(c.spacing * std::max(c.reDensity + 1.0, c.reLaplacian), 2);

@@ -11,11 +11,11 @@ PointSample interpolateAt(const Particles& ps, const NeighbourGrid& grid, const 
   double wp = 0.0, sp = 0.0, wf = 0.0, su = 0.0, sv = 0.0;
   grid.forEachNear(ps, point.x(), point.y(), re, [&](std::size_t j, double, double, double r2) {
     const Kind k = ps.kind[j];
-    if (k != Kind::Fluid && k != Kind::Wall && k != Kind::InflowBuffer) return;
+    if (k == Kind::Dummy || k == Kind::Storage) return;
     const double w = kernelWeight(std::sqrt(r2), re);
     wp += w;
     sp += w * ps.p[j];
-    if (k == Kind::Wall) return;
+    if (k == Kind::Wall || k == Kind::InflowFixed) return;
     wf += w;
     su += w * ps.u[j];
     sv += w * ps.v[j];

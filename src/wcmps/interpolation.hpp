@@ -1,8 +1,9 @@
 // Kernel interpolation at an arbitrary point with Shepard normalisation,
 //   phi(x) = sum_j phi_j W(|x - x_j|) / sum_j W(|x - x_j|),
-// with the MPS kernel (13) at the number-density radius. Pressure takes fluid and
-// wall particles (walls carry the EOS pressure, SPEC §4); velocity takes fluid
-// particles only, so a point near a wall is not dragged to zero by the walls.
+// with the MPS kernel (13) at the number-density radius. Pressure takes every
+// particle that carries one (fluid, wall, inflow buffer, fixed inlet; SPEC §4);
+// velocity takes the moving fluid (fluid, inflow buffer) only, so a point near a
+// wall is not dragged to zero by the walls.
 #pragma once
 
 #include "wcmps/neighbours.hpp"

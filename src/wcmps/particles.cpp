@@ -11,6 +11,7 @@ const char* kindName(Kind kind) noexcept {
     case Kind::Dummy: return "dummy";
     case Kind::InflowBuffer: return "inflow_buffer";
     case Kind::Storage: return "storage";
+    case Kind::InflowFixed: return "inflow_fixed";
   }
   return "unknown";
 }

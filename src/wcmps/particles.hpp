@@ -1,7 +1,10 @@
 // Particle store as a structure of arrays (DESIGN: flat arrays, sorted by cell).
 // Kinds follow SPEC §4: fluid; wall particles on the boundary (they take part in
 // the pressure calculation); dummy particles behind them (they only fill the
-// kernel support). Later kinds (inflow buffer, storage) keep their numbers.
+// kernel support); the open boundaries' inflow-buffer particles (move at the inlet
+// velocity with the inlet's hydrostatic pressure), fixed inlet particles (the
+// original inflow variant: fixed, with the inlet velocity, EOS pressure like a
+// wall) and storage particles (no physical values, never output).
 #pragma once
 
 #include <Eigen/Core>
@@ -12,7 +15,7 @@ namespace wcmps {
 
 using Vec2 = Eigen::Vector2d;
 
-enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2, InflowBuffer = 3, Storage = 4 };
+enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2, InflowBuffer = 3, Storage = 4, InflowFixed = 5 };
 
 [[nodiscard]] const char* kindName(Kind kind) noexcept;
 

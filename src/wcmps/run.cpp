@@ -37,6 +37,7 @@ const char* statusName(RunStatus s) {
   switch (s) {
     case RunStatus::Ok: return "ok";
     case RunStatus::Unstable: return "unstable";
+    case RunStatus::StorageExhausted: return "storage_exhausted";
     case RunStatus::Interrupted: return "interrupted";
   }
   return "unknown";
@@ -48,7 +49,7 @@ void writeSummary(const fs::path& dir, const CaseConfig& c, const Solver& solver
                   int threads) {
   const Particles& ps = solver.particles();
   toml::table counts;
-  for (Kind k : {Kind::Fluid, Kind::Wall, Kind::Dummy, Kind::InflowBuffer, Kind::Storage})
+  for (Kind k : {Kind::Fluid, Kind::Wall, Kind::Dummy, Kind::InflowBuffer, Kind::InflowFixed, Kind::Storage})
     counts.insert(kindName(k), static_cast<std::int64_t>(ps.count(k)));
   counts.insert("total", static_cast<std::int64_t>(ps.size()));
   toml::table phases;
@@ -74,6 +75,17 @@ void writeSummary(const fs::path& dir, const CaseConfig& c, const Solver& solver
       {"dt_bound_last", std::string(boundName(solver.dtBound()))},
       {"phase_seconds", phases},
   };
+  const OpenBoundaries& open = solver.boundaries();
+  if (open.active()) {
+    const double t1 = r.endTime, t0 = 0.75 * r.endTime;  // the last quarter of the run
+    summary.insert("inflow_particles", static_cast<std::int64_t>(open.inflowParticles()));
+    summary.insert("outflow_particles", static_cast<std::int64_t>(open.outflowParticles()));
+    summary.insert("q_in", open.dischargeIn(t0, t1));
+    summary.insert("q_out", open.dischargeOut(t0, t1));
+    summary.insert("storage_min", static_cast<std::int64_t>(open.storageMin()));
+    if (const Inflow* in = open.inflow()) summary.insert("inlet_depth", in->depth());
+  }
+  if (!r.failure.empty()) summary.insert("failure", r.failure);
   if (r.instability) {
     const Instability& bad = *r.instability;
     summary.insert("instability", toml::table{{"step", static_cast<std::int64_t>(bad.step)},
@@ -119,6 +131,7 @@ int exitCode(RunStatus s) noexcept {
   switch (s) {
     case RunStatus::Ok: return 0;
     case RunStatus::Unstable: return 3;
+    case RunStatus::StorageExhausted: return 5;
     case RunStatus::Interrupted: return 130;
   }
   return 1;
@@ -131,7 +144,8 @@ std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
   out.precision(6);
   out << "case            " << c.name << " (" << c.file.string() << ")\n";
   out << "particles       " << ps.size() << " total:";
-  for (Kind kind : {Kind::Fluid, Kind::Wall, Kind::Dummy}) out << ' ' << kindName(kind) << ' ' << ps.count(kind);
+  for (Kind kind : {Kind::Fluid, Kind::Wall, Kind::Dummy, Kind::InflowBuffer, Kind::InflowFixed, Kind::Storage})
+    if (kind <= Kind::Dummy || ps.count(kind) > 0) out << ' ' << kindName(kind) << ' ' << ps.count(kind);
   out << "\nspacing dl      " << c.spacing << " m\n";
   out << "r_e             " << c.reDensity << " dl = " << k.reDensity << " m (number density, gradient); "
       << c.reLaplacian << " dl = " << k.reLaplacian << " m (Laplacian)\n";
@@ -145,6 +159,15 @@ std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
   out << "dt              " << dt.dt << " s, set by the " << boundName(dt.bound) << " bound (Courant "
       << c.timeControl.courant << ")\n";
   out << "turbulence      " << (c.sps ? "Smagorinsky SPS, C_s = " + std::to_string(c.smagorinsky) : std::string("none")) << "\n";
+  if (c.inlet.type != InletType::None)
+    out << "inlet           " << (c.inlet.type == InletType::Buffer ? "buffer zone" : "fixed particles") << " at x = " << c.inlet.x
+        << ", " << c.inlet.layers << " layers, "
+        << (c.inlet.mode == InletMode::Discharge ? "discharge q = " + std::to_string(c.inlet.discharge) + " m^2/s, depth free"
+                                                  : "depth " + std::to_string(c.inlet.depth) + " m, velocity " + std::to_string(c.inlet.velocity) + " m/s")
+        << "\n";
+  if (c.outlet.type != OutletType::None)
+    out << "outlet          " << (c.outlet.type == OutletType::Free ? "free outflow past x = " : "depth-controlled wall at x = ") << c.outlet.x
+        << "\n";
   out << "end time        " << c.endTime << " s, output every " << c.outputInterval << " s, probes every "
       << c.probeInterval << " s\n";
   return out.str();
@@ -162,7 +185,7 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
 
   Solver solver(c, buildParticles(c));
   ParticleSeriesWriter series(result.outDir);
-  ProbeWriter probes(result.outDir / "probes.csv", c.probes);
+  ProbeWriter probes(result.outDir / "probes.csv", c.probes, c.gauges, c.spacing);
   Progress progress(options.progress);
   const double cpuStart = cpuSeconds();
   const auto start = std::chrono::steady_clock::now();
@@ -177,9 +200,15 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
       result.status = RunStatus::Interrupted;
       break;
     }
-    if (auto bad = solver.step()) {
-      result.status = RunStatus::Unstable;
-      result.instability = bad;
+    try {
+      if (auto bad = solver.step()) {
+        result.status = RunStatus::Unstable;
+        result.instability = bad;
+        break;
+      }
+    } catch (const StorageExhausted& e) {
+      result.status = RunStatus::StorageExhausted;
+      result.failure = e.what();
       break;
     }
     if (solver.time() >= nextProbe - eps) {
@@ -199,7 +228,7 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
   result.endTime = solver.time();
   if (result.status == RunStatus::Unstable) {
     writeParticlesVtp(result.outDir / "last_good_state.vtp", solver.lastGoodState(), solver.lastGoodTime());
-  } else if (result.status == RunStatus::Interrupted) {
+  } else if (result.status == RunStatus::Interrupted || result.status == RunStatus::StorageExhausted) {
     series.write(solver.particles(), solver.time());
   }
   probes.flush();

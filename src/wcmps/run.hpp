@@ -1,6 +1,7 @@
 // A whole run of a case: particles laid out, the solver stepped to the end time,
 // output every interval, probes, summary.json, and the exits the driver reports:
-// 0 ok, 3 unstable (last good state on disk), 4 output failure, 130 interrupted.
+// 0 ok, 3 unstable (last good state on disk), 4 output failure, 5 the storage pool
+// ran out, 130 interrupted.
 #pragma once
 
 #include "wcmps/case.hpp"
@@ -18,7 +19,7 @@ struct RunOptions {
   bool progress = false;         // a progress line on stderr
 };
 
-enum class RunStatus { Ok, Unstable, Interrupted };
+enum class RunStatus { Ok, Unstable, StorageExhausted, Interrupted };
 
 struct RunResult {
   RunStatus status = RunStatus::Ok;
@@ -28,6 +29,7 @@ struct RunResult {
   double wallSeconds = 0.0;
   double particleStepsPerSecond = 0.0;
   std::optional<Instability> instability;
+  std::string failure;  // StorageExhausted: the message
 };
 
 [[nodiscard]] int exitCode(RunStatus s) noexcept;

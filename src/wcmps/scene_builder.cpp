@@ -1,5 +1,7 @@
 #include "wcmps/scene_builder.hpp"
 
+#include "wcmps/boundaries/open_boundaries.hpp"
+
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -86,11 +88,18 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
   const auto last = [&](double hi, double origin) { return static_cast<long>(std::floor((hi - origin) / dl + 1e-9)); };
   const long i0 = first(block.min.x(), c.latticeOrigin.x()), i1 = last(block.max.x(), c.latticeOrigin.x());
   const long j0 = first(block.min.y(), c.latticeOrigin.y()), j1 = last(block.max.y(), c.latticeOrigin.y());
+  // Hydrostatic start: the EOS (20) gives p = rho g d where the particles sit
+  // compressed by f(d) = (1 + a d)^(-1/gamma), a = rho g / k; a depth d of the
+  // lattice maps to d' = integral_0^d f = ((1 + a d)^(1 - 1/gamma) - 1) / (a (1 - 1/gamma)).
+  const double surface = c.latticeOrigin.y() + (static_cast<double>(j1) + 0.5) * dl;
+  const double a = c.density * std::abs(c.gravity.y()) / c.eos.stiffness(), e = 1.0 - 1.0 / c.eos.gamma;
+  const auto compressedDepth = [&](double d) { return (std::pow(1.0 + a * d, e) - 1.0) / (a * e); };
   for (long j = j0; j <= j1; ++j)
     for (long i = i0; i <= i1; ++i) {
-      const Vec2 q = c.latticeOrigin + dl * Vec2(static_cast<double>(i), static_cast<double>(j));
+      Vec2 q = c.latticeOrigin + dl * Vec2(static_cast<double>(i), static_cast<double>(j));
       if (fluidSideDistance(c.walls, q) < kMinWallGap * dl) continue;
       if (taken.near(q, kMinWallGap * dl)) continue;
+      if (block.hydrostatic) q.y() = surface - compressedDepth(surface - q.y());
       ps.add(Kind::Fluid, q, block.velocity);
     }
 }
@@ -99,6 +108,7 @@ Particles buildParticles(const CaseConfig& c) {
   Particles ps;
   for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, c.walls);
   for (const auto& b : c.fluid) addFluidBlock(ps, b, c);
+  OpenBoundaries(c).addInitialParticles(ps);
   return ps;
 }
 

@@ -5,7 +5,8 @@
 //    way (the offset curve is resampled; where a convex wall folds the offset
 //    onto itself the folded points are dropped);
 //  - fluid blocks fill the lattice (origin + (i, j) dl) on the fluid side of
-//    the walls, at least 0.75 dl from them.
+//    the walls, at least 0.75 dl from them;
+//  - the open boundaries add their inlet layers and the storage pool (boundaries/).
 #pragma once
 
 #include "wcmps/case.hpp"

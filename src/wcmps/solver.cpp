@@ -44,7 +44,8 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       // predicted positions (moved < dl/2 in a step) still find every neighbour.
       grid_(config.domain, std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
       constants_(operatorConstants(config)),
-      viscosity_{config.viscosity, config.sps, config.smagorinsky} {
+      viscosity_{config.viscosity, config.sps, config.smagorinsky},
+      boundaries_(config) {
   scratch_.resize(particles_.size());
   grid_.update(particles_);
   numberDensityAndPressure();  // so that the state at t = 0 carries n and p
@@ -63,6 +64,7 @@ std::optional<Instability> Solver::step() {
   auto failure = correct();
   time_ += dt_.dt;
   ++steps_;
+  if (!failure) applyBoundaries();
   if (!failure && steps_ % kWallCheckInterval == 0) failure = checkWalls();
   if (failure) return failure;
   if (steps_ % kWallCheckInterval == 0) {
@@ -157,6 +159,11 @@ std::optional<Instability> Solver::checkWalls() const {
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
   const auto i = static_cast<std::size_t>(firstBad);
   return Instability{steps_, time_, ps.id[i], ps.position(i), "fluid particle went through a wall"};
+}
+
+void Solver::applyBoundaries() {
+  PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Boundaries)]);
+  boundaries_.apply(particles_, grid_.activeCount(), dt_.dt, time_);
 }
 
 void Solver::chooseTimeStep() {

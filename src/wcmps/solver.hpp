@@ -1,9 +1,11 @@
 // The fully explicit WC-MPS time step, SPEC §3 (eqs. 14-17, 20-22), and its
 // control (21). step() reads as the algorithm:
 //   neighbours -> predict (viscosity + gravity) -> number density and pressure at
-//   the predicted positions -> correct (pressure gradient) -> stability -> dt.
+//   the predicted positions -> correct (pressure gradient) -> open boundaries
+//   (inflow, outflow, recycling) -> stability -> dt.
 #pragma once
 
+#include "wcmps/boundaries/open_boundaries.hpp"
 #include "wcmps/case.hpp"
 #include "wcmps/neighbours.hpp"
 #include "wcmps/particles.hpp"
@@ -49,12 +51,14 @@ class Solver {
   [[nodiscard]] double maxDensityError() const noexcept { return maxDensityError_; }
   [[nodiscard]] double runMaxDensityError() const noexcept { return runMaxDensityError_; }
   [[nodiscard]] double phaseSeconds(Phase p) const noexcept { return phaseSeconds_[static_cast<std::size_t>(p)]; }
+  [[nodiscard]] const OpenBoundaries& boundaries() const noexcept { return boundaries_; }
 
  private:
   void predict();                  // (14)-(16)
   void numberDensityAndPressure(); // (5), (20), (22)
   std::optional<Instability> correct();  // (17) and the per-particle stability checks
   std::optional<Instability> checkWalls() const;
+  void applyBoundaries();          // inflow buffer, outflow, recycling (SPEC §4)
   void chooseTimeStep();           // (21) and the viscous / acceleration bounds
 
   const CaseConfig& config_;
@@ -65,6 +69,7 @@ class Solver {
   OperatorConstants constants_;
   ViscositySettings viscosity_;
   Scratch scratch_;
+  OpenBoundaries boundaries_;
   TimeStep dt_;
   double time_ = 0.0;
   long steps_ = 0;

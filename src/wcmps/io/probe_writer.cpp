@@ -2,16 +2,27 @@
 
 #include "wcmps/io/atomic_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace wcmps {
 
-ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<Probe>& probes)
-    : file_(file), probes_(probes), out_(file) {
+double surfaceElevation(const Particles& ps, double x, double spacing) {
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == Kind::Fluid && std::abs(ps.x[i] - x) < spacing) top = std::max(top, ps.y[i]);
+  return std::isfinite(top) ? top + 0.5 * spacing : std::numeric_limits<double>::quiet_NaN();
+}
+
+ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<Probe>& probes,
+                         const std::vector<Gauge>& gauges, double spacing)
+    : file_(file), probes_(probes), gauges_(gauges), spacing_(spacing), out_(file) {
   if (!out_) throw OutputError(file.string() + ": cannot create the probe file");
   out_.precision(10);
   out_ << "time";
   for (const auto& p : probes_) out_ << ',' << p.name << ".p," << p.name << ".ux," << p.name << ".uy";
+  for (const auto& g : gauges_) out_ << ',' << g.name << ".eta";
   out_ << '\n';
 }
 
@@ -23,6 +34,11 @@ void ProbeWriter::write(double time, const Particles& ps, const NeighbourGrid& g
       out_ << ',';
       if (std::isfinite(value)) out_ << value;
     }
+  }
+  for (const auto& gauge : gauges_) {
+    const double eta = surfaceElevation(ps, gauge.x, spacing_);
+    out_ << ',';
+    if (std::isfinite(eta)) out_ << eta;
   }
   out_ << '\n';
   if (!out_) throw OutputError(file_.string() + ": cannot write probe values (disk full?)");

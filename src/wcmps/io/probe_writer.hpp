@@ -1,5 +1,7 @@
 // probes.csv: time, then NAME.p, NAME.ux, NAME.uy for each probe of the case, the
-// values kernel-interpolated (interpolation.hpp). Empty cells where no fluid is near.
+// values kernel-interpolated (interpolation.hpp), then NAME.eta for each gauge (the
+// free-surface elevation: the top fluid particle within dl of the station, plus
+// dl/2). Empty cells where no fluid is near.
 #pragma once
 
 #include "wcmps/case.hpp"
@@ -11,15 +13,21 @@
 
 namespace wcmps {
 
+// Free-surface elevation at station x (NaN when dry): top fluid particle within dl, + dl/2.
+[[nodiscard]] double surfaceElevation(const Particles& ps, double x, double spacing);
+
 class ProbeWriter {
  public:
-  ProbeWriter(const std::filesystem::path& file, const std::vector<Probe>& probes);
+  ProbeWriter(const std::filesystem::path& file, const std::vector<Probe>& probes, const std::vector<Gauge>& gauges,
+              double spacing);
   void write(double time, const Particles& ps, const NeighbourGrid& grid, double re);
   void flush();
 
  private:
   std::filesystem::path file_;
   std::vector<Probe> probes_;
+  std::vector<Gauge> gauges_;
+  double spacing_;
   std::ofstream out_;
 };
 

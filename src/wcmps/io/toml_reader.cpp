@@ -218,21 +218,34 @@ void applyOverride(toml::table& root, const std::string& assignment) {
   } catch (const toml::parse_error& e) {
     throw CaseError("--set " + assignment + ": key '" + path + "': value is not valid TOML: " + std::string(e.description()));
   }
+  // Walk the dotted path; a number picks an element of an array of tables
+  // (fluid.0.velocity), a missing name makes a table.
   toml::table* here = &root;
   std::size_t start = 0;
+  const auto bad = [&](const std::string& why) { return CaseError("--set " + assignment + ": key '" + path + "': " + why); };
   while (true) {
     const auto dot = path.find('.', start);
     const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw CaseError("--set " + assignment + ": key '" + path + "': empty key component");
+    if (part.empty()) throw bad("empty key component");
     if (dot == std::string::npos) {
       here->insert_or_assign(part, *parsed.get("value"));
       return;
     }
     toml::node* next = here->get(part);
     if (!next) next = &here->insert_or_assign(part, toml::table{}).first->second;
-    if (!next->is_table()) throw CaseError("--set " + assignment + ": key '" + path + "': '" + part + "' is not a table");
-    here = next->as_table();
     start = dot + 1;
+    if (toml::array* array = next->as_array()) {
+      const auto indexEnd = path.find('.', start);
+      const std::string index = path.substr(start, indexEnd == std::string::npos ? std::string::npos : indexEnd - start);
+      if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos || indexEnd == std::string::npos)
+        throw bad("'" + part + "' is an array: give an element and a key, e.g. " + part + ".0.key");
+      const std::size_t k = std::stoul(index);
+      if (k >= array->size() || !(*array)[k].is_table()) throw bad("'" + part + "' has no table number " + index);
+      next = &(*array)[k];
+      start = indexEnd + 1;
+    }
+    if (!next->is_table()) throw bad("'" + part + "' is not a table");
+    here = next->as_table();
   }
 }
 

@@ -18,7 +18,7 @@ double numberDensityAndPressure(Particles& ps, const NeighbourGrid& grid, const 
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     const Kind ki = ps.kind[i];
-    if (ki != Kind::Fluid && ki != Kind::Wall) continue;
+    if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed) continue;  // the buffer's p is prescribed
     double n = 0.0;
     grid.forEachNeighbour(ps, i, ps.x[i], ps.y[i], re, [&](std::size_t j, double, double, double r2) {
       if (ps.kind[j] != Kind::Storage) n += kernelWeight(std::sqrt(r2), re);

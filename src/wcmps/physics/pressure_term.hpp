@@ -15,7 +15,7 @@
 
 namespace wcmps {
 
-// n and p of fluid and wall particles; surface flags. Returns max |n/n0 - 1| over
+// n and p of fluid, wall and fixed-inlet particles; surface flags. Returns max |n/n0 - 1| over
 // fluid particles not on the free surface.
 double numberDensityAndPressure(Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
                                 const EquationOfState& eos, double beta);

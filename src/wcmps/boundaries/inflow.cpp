@@ -1,0 +1,125 @@
+#include "wcmps/boundaries/inflow.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wcmps {
+
+Inflow::Inflow(const InletSpec& spec, double spacing, double density, double gravity)
+    : spec_(spec), spacing_(spacing), density_(density), gravity_(gravity), depth_(spec.depth) {
+  rows_ = std::max(1, static_cast<int>(std::floor(spec.depth / spacing + 1e-9)));
+  maxRows_ = spec.mode == InletMode::Discharge ? 3 * rows_ + 2 : rows_;
+  travelled_.assign(static_cast<std::size_t>(maxRows_) + 1, 0.0);
+}
+
+double Inflow::rowVelocity(int row) const {
+  const double rows = rows_;
+  const double discharge = spec_.mode == InletMode::Discharge ? spec_.discharge : spec_.velocity * rows * spacing_;
+  if (spec_.profile == InletProfile::Uniform) return discharge / (rows * spacing_);
+  // Power law u_k = A (k/N)^(1/m), scaled so that sum_k u_k dl = q.
+  double sum = 0.0;
+  for (int k = 1; k <= rows_; ++k) sum += std::pow(k / rows, 1.0 / spec_.powerExponent);
+  return discharge / (sum * spacing_) * std::pow(row / rows, 1.0 / spec_.powerExponent);
+}
+
+int Inflow::rowOf(double y) const noexcept { return static_cast<int>(std::lround((y - spec_.bed) / spacing_)); }
+
+double Inflow::bufferPressure(int row) const noexcept {
+  // The top row is the free surface (p = 0), as eq. (22) makes it for the fluid;
+  // below it p = rho g (surface - y) with the surface half a spacing above the top row.
+  if (row >= rows_) return 0.0;
+  return density_ * gravity_ * (rows_ + 0.5 - row) * spacing_;
+}
+
+void Inflow::addInitialParticles(Particles& ps) const {
+  const bool buffer = spec_.type == InletType::Buffer;
+  for (int k = 1; k <= rows_; ++k) {
+    const Vec2 velocity(rowVelocity(k), 0.0);
+    for (int j = 1; j <= spec_.layers; ++j) {
+      ps.add(buffer ? Kind::InflowBuffer : Kind::InflowFixed, Vec2(spec_.x - j * spacing_, rowY(k)), velocity);
+      if (buffer) ps.p.back() = bufferPressure(k);
+    }
+  }
+}
+
+void Inflow::measureRowGaps(const Particles& ps) {
+  // Distance from the insertion point x_in to the nearest fluid particle of each row.
+  rowGap_.assign(travelled_.size(), INFINITY);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != Kind::Fluid) continue;
+    const double gap = ps.x[i] - spec_.x;
+    if (gap < -spacing_ || gap > 2.0 * spacing_) continue;
+    const int row = rowOf(ps.y[i]);
+    if (row < 1 || row > maxRows_ || std::abs(ps.y[i] - rowY(row)) > 0.5 * spacing_) continue;
+    double& g = rowGap_[static_cast<std::size_t>(row)];
+    g = std::min(g, gap);
+  }
+}
+
+void Inflow::updateDepth(const Particles& ps, double dt) {
+  const double gaugeX = spec_.x + spec_.depthGaugeOffset;
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == Kind::Fluid && std::abs(ps.x[i] - gaugeX) < spacing_) top = std::max(top, ps.y[i]);
+  if (!std::isfinite(top)) return;  // nothing there yet
+  const double measured = std::max(spacing_, top - spec_.bed);
+  depth_ += std::min(1.0, dt / spec_.depthRelaxation) * (measured - depth_);
+  rows_ = std::clamp(static_cast<int>(std::lround(depth_ / spacing_)), 1, maxRows_);
+}
+
+long Inflow::apply(Particles& ps, StoragePool& pool, double dt) {
+  const bool buffer = spec_.type == InletType::Buffer;
+  long entered = 0;
+  if (buffer && spec_.mode == InletMode::Discharge) updateDepth(ps, dt);
+
+  if (buffer) {
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != Kind::InflowBuffer) continue;
+      const int row = rowOf(ps.y[i]);
+      if (row > rows_) {  // the level fell: the row above it is no longer inflow
+        pool.release(ps, i);
+        continue;
+      }
+      ps.u[i] = rowVelocity(row);
+      ps.v[i] = 0.0;
+      ps.x[i] += dt * ps.u[i];
+      ps.p[i] = bufferPressure(row);
+      if (ps.x[i] >= spec_.x) {
+        ps.kind[i] = Kind::Fluid;  // left the buffer's inner edge
+        ++entered;
+      }
+    }
+  }
+
+  // New particles at the outer edge (buffer) or between the fixed layers and the fluid.
+  const double edge = buffer ? spec_.x - spec_.layers * spacing_ : spec_.x;
+  const Kind newKind = buffer ? Kind::InflowBuffer : Kind::Fluid;
+  if (!buffer) measureRowGaps(ps);
+  for (int k = 1; k <= maxRows_; ++k) {
+    double& s = travelled_[static_cast<std::size_t>(k)];
+    if (k > rows_) {
+      s = 0.0;
+      continue;
+    }
+    const double u = rowVelocity(k);
+    s += u * dt;
+    while (s >= spacing_) {
+      // Fixed variant: a particle due on the clock (24) is held back while the fluid
+      // of its row is still closer than 0.95 dl to the insertion point: placed on top
+      // of it, the stiff EOS (gamma = 7) would blow the inlet apart. The delay is
+      // carried in s, so the inflow catches up once the gap opens.
+      if (!buffer && rowGap_[static_cast<std::size_t>(k)] < 0.95 * spacing_ + (s - spacing_)) {
+        ++heldBack_;
+        break;
+      }
+      s -= spacing_;
+      if (!buffer) rowGap_[static_cast<std::size_t>(k)] = 0.0;
+      const std::size_t i = pool.take(ps, newKind, Vec2(edge + s, rowY(k)), Vec2(u, 0.0));
+      if (buffer) ps.p[i] = bufferPressure(k);
+      if (!buffer) ++entered;
+    }
+  }
+  return entered;
+}
+
+}  // namespace wcmps

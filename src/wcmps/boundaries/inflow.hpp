@@ -1,0 +1,61 @@
+// Inflow by particle recycling, SPEC §4, both of the paper's variants.
+//
+// Rows: particles enter on rows y_k = bed + k dl, k = 1..N (N dl = the inlet depth).
+// Each row keeps the distance s_k that its newest particle has travelled; when
+// s_k reaches dl a new particle is placed, which is eq. (24), one particle every
+// k(y) = dl / (u(y) dt) steps, exact for a varying dt.
+//
+//  - Buffer (the paper's improved variant): a zone of `layers` columns upstream of
+//    x_in filled with InflowBuffer particles that move at the row velocity u_k and
+//    carry the hydrostatic pressure of the inlet depth. New particles appear at the
+//    outer edge x_in - layers dl and become fluid when they cross x_in. Nothing is
+//    fixed, so nothing reflects them. In discharge mode the depth N dl follows the
+//    water level measured just downstream (relaxed with a time constant) and the
+//    row velocities are scaled so that sum_k u_k dl = q.
+//  - Fixed (the original variant, Shakibaeinia & Jin 2010): `layers` columns of
+//    fixed InflowFixed particles upstream of x_in (EOS pressure, the row velocity
+//    for the viscous term); new fluid particles appear at x_in between them and
+//    the fluid. A particle is held back while its row's fluid is closer than
+//    0.95 dl to x_in (see apply()); the delay is made up later.
+#pragma once
+
+#include "wcmps/boundaries/storage_pool.hpp"
+#include "wcmps/case.hpp"
+
+#include <vector>
+
+namespace wcmps {
+
+class Inflow {
+ public:
+  Inflow(const InletSpec& spec, double spacing, double density, double gravity);
+
+  // The inlet particles of the initial state (buffer or fixed layers).
+  void addInitialParticles(Particles& ps) const;
+  // Moves the buffer, converts and inserts particles; returns how many became fluid.
+  long apply(Particles& ps, StoragePool& pool, double dt);
+
+  [[nodiscard]] double depth() const noexcept { return depth_; }
+  [[nodiscard]] double rowVelocity(int row) const;  // row 1..N
+  [[nodiscard]] int rows() const noexcept { return rows_; }
+  // Fixed variant: insertions held back a step because the row's fluid was too close.
+  [[nodiscard]] long heldBack() const noexcept { return heldBack_; }
+
+ private:
+  [[nodiscard]] double rowY(int row) const noexcept { return spec_.bed + row * spacing_; }
+  [[nodiscard]] int rowOf(double y) const noexcept;
+  [[nodiscard]] double bufferPressure(int row) const noexcept;
+  void updateDepth(const Particles& ps, double dt);
+  void measureRowGaps(const Particles& ps);
+
+  InletSpec spec_;
+  double spacing_, density_, gravity_;
+  double depth_;
+  int rows_;
+  int maxRows_;
+  std::vector<double> travelled_;  // s_k, index k (1..maxRows)
+  std::vector<double> rowGap_;     // fixed variant: free distance downstream of x_in
+  long heldBack_ = 0;
+};
+
+}  // namespace wcmps

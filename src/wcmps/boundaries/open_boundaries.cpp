@@ -1,0 +1,44 @@
+#include "wcmps/boundaries/open_boundaries.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wcmps {
+
+OpenBoundaries::OpenBoundaries(const CaseConfig& c) : spacing_(c.spacing), storageParticles_(c.storageParticles) {
+  if (c.inlet.type != InletType::None) inflow_.emplace(c.inlet, c.spacing, c.density, std::abs(c.gravity.y()));
+  if (c.outlet.type != OutletType::None) outflow_.emplace(c.outlet, c.spacing);
+  history_.push_back({0.0, 0, 0});
+}
+
+void OpenBoundaries::addInitialParticles(Particles& ps) const {
+  if (inflow_) inflow_->addInitialParticles(ps);
+  StoragePool::fill(ps, storageParticles_);
+}
+
+void OpenBoundaries::apply(Particles& ps, std::size_t activeCount, double dt, double time) {
+  if (!active()) return;
+  pool_.beginStep(ps, activeCount);
+  if (outflow_) outflowTotal_ += outflow_->apply(ps, activeCount, pool_);
+  if (inflow_) inflowTotal_ += inflow_->apply(ps, pool_, dt);
+  history_.push_back({time, inflowTotal_, outflowTotal_});
+  if (history_.size() % 64 == 0) pool_.verify(ps);
+}
+
+double OpenBoundaries::rate(double t0, double t1, bool in) const {
+  if (!(t1 > t0) || history_.size() < 2) return 0.0;
+  auto at = [&](double t) {
+    const auto it = std::lower_bound(history_.begin(), history_.end(), t, [](const Sample& s, double v) { return s.time < v; });
+    const Sample& s = it == history_.end() ? history_.back() : *it;
+    return std::pair{s.time, in ? s.in : s.out};
+  };
+  const auto [ta, ca] = at(t0);
+  const auto [tb, cb] = at(t1);
+  if (!(tb > ta)) return 0.0;
+  return static_cast<double>(cb - ca) * spacing_ * spacing_ / (tb - ta);
+}
+
+double OpenBoundaries::dischargeIn(double t0, double t1) const { return rate(t0, t1, true); }
+double OpenBoundaries::dischargeOut(double t0, double t1) const { return rate(t0, t1, false); }
+
+}  // namespace wcmps

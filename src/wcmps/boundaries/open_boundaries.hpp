@@ -1,0 +1,50 @@
+// The open boundaries of a case together (SPEC §4): storage pool, inflow and
+// outflow, with the bookkeeping summary.json reports (inflow_particles,
+// outflow_particles, q_in and q_out over the last quarter, storage_min).
+#pragma once
+
+#include "wcmps/boundaries/inflow.hpp"
+#include "wcmps/boundaries/outflow.hpp"
+#include "wcmps/boundaries/storage_pool.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace wcmps {
+
+class OpenBoundaries {
+ public:
+  explicit OpenBoundaries(const CaseConfig& config);
+
+  [[nodiscard]] bool active() const noexcept { return inflow_.has_value() || outflow_.has_value(); }
+  // Inlet layers, the outlet wall and the storage pool of the initial state.
+  void addInitialParticles(Particles& ps) const;
+  // After the correction of a step at `time` (end of the step).
+  void apply(Particles& ps, std::size_t activeCount, double dt, double time);
+
+  [[nodiscard]] long inflowParticles() const noexcept { return inflowTotal_; }
+  [[nodiscard]] long outflowParticles() const noexcept { return outflowTotal_; }
+  [[nodiscard]] long storageMin() const noexcept { return pool_.fewest(); }
+  [[nodiscard]] const StoragePool& pool() const noexcept { return pool_; }
+  [[nodiscard]] const Inflow* inflow() const noexcept { return inflow_ ? &*inflow_ : nullptr; }
+  // Discharge per unit width (m^2/s) through the inlet and outlet between t0 and t1.
+  [[nodiscard]] double dischargeIn(double t0, double t1) const;
+  [[nodiscard]] double dischargeOut(double t0, double t1) const;
+
+ private:
+  struct Sample {
+    double time;
+    long in, out;  // cumulative counts
+  };
+  [[nodiscard]] double rate(double t0, double t1, bool in) const;
+
+  double spacing_;
+  long storageParticles_;
+  std::optional<Inflow> inflow_;
+  std::optional<Outflow> outflow_;
+  StoragePool pool_;
+  long inflowTotal_ = 0, outflowTotal_ = 0;
+  std::vector<Sample> history_;
+};
+
+}  // namespace wcmps

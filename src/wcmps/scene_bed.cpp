@@ -1,0 +1,59 @@
+#include "wcmps/scene_bed.hpp"
+
+#include "wcmps/geometry/hump.hpp"
+#include "wcmps/geometry/wes_ogee.hpp"
+
+#include <stdexcept>
+
+namespace wcmps {
+
+void readBed(TableReader t, CaseConfig& c) {
+  if (!t.has("type")) {
+    t.finish();
+    return;
+  }
+  const std::string type = t.string("type", std::nullopt, {"wes_ogee", "hump"});
+  try {
+    if (type == "wes_ogee") {
+      geometry::WesOgeeParams p{};
+      p.designHead = t.positive("design_head");
+      p.weirHeight = t.positive("weir_height");
+      p.chuteAngleDeg = t.openInterval("chute_angle", 0.0, 90.0);
+      p.upstreamLength = t.positive("upstream_length");
+      p.downstreamLength = t.positive("downstream_length");
+      t.finish();
+      c.bed = std::make_shared<geometry::WesOgee>(p);
+    } else {
+      geometry::HumpParams p;
+      p.height = t.positive("height", p.height);
+      p.sigmaUpstream = t.positive("sigma_upstream", p.sigmaUpstream);
+      p.sigmaDownstream = t.positive("sigma_downstream", p.sigmaDownstream);
+      p.upstreamLength = t.positive("upstream_length", p.upstreamLength);
+      p.downstreamLength = t.positive("downstream_length", p.downstreamLength);
+      t.finish();
+      c.bed = std::make_shared<geometry::Hump>(p);
+    }
+  } catch (const std::invalid_argument& e) {
+    t.fail("type", std::string("the bed's parts do not fit: ") + e.what());
+  }
+  // The wall follows the bed polyline, sampled finely enough that resampling it at
+  // the particle spacing stays on the curve.
+  c.walls.insert(c.walls.begin(), WallSpec{"bed", c.bed->bedPolyline(0.25 * c.spacing).points, true});
+}
+
+void readMesh(TableReader t, CaseConfig& c) {
+  if (!t.has("cell_size")) {
+    t.finish();
+    return;
+  }
+  if (!c.bed) t.fail("cell_size", "a [mesh] needs a [bed] to mesh");
+  MeshSpec m;
+  m.cellSize = t.positive("cell_size");
+  m.top = t.number("top");
+  if (!(m.top > c.bed->bedHeight(0.0) + m.cellSize)) t.fail("top", "the top of the mesh must lie above the crest");
+  m.thickness = t.positive("thickness", m.cellSize);
+  t.finish();
+  c.mesh = m;
+}
+
+}  // namespace wcmps

@@ -1,0 +1,16 @@
+// The [bed] and [mesh] tables of a case: a scene's bed curve (SPEC §5: the WES ogee
+// crest or the curved-bed hump) from its parameters, shared by the MPS wall
+// generator (the bed becomes the first wall) and the blockMesh writer.
+#pragma once
+
+#include "wcmps/case.hpp"
+#include "wcmps/io/toml_reader.hpp"
+
+namespace wcmps {
+
+// Reads [bed] (if present) into c.bed and adds the bed as a wall polyline.
+void readBed(TableReader table, CaseConfig& c);
+// Reads [mesh] (if present); needs a [bed].
+void readMesh(TableReader table, CaseConfig& c);
+
+}  // namespace wcmps
