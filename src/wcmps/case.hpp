@@ -5,6 +5,7 @@
 #include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/neighbours.hpp"
 #include "wcmps/physics/eos.hpp"
+#include "wcmps/physics/wall_law.hpp"
 #include "wcmps/time_step.hpp"
 
 #include <cmath>
@@ -60,6 +61,7 @@ struct InletSpec {
   int layers = 0;              // buffer length / fixed inlet thickness in spacings
   double depthGaugeOffset = 0.0;  // discharge mode: depth measured this far downstream (m)
   double depthRelaxation = 0.1;   // s, discharge mode: time constant of the depth update
+  double minGap = 0.8;            // fixed: free room (spacings) a new particle needs
 };
 
 struct OutletSpec {
@@ -99,6 +101,7 @@ struct CaseConfig {
   Vec2 gravity{0.0, -9.81};
   bool sps = true;
   double smagorinsky = 0.18;
+  WallLawSettings wallLaw;
 
   // MPS
   double reDensity = 2.1;    // in spacings: number density, gradient, divergence

@@ -38,6 +38,9 @@ void readPhysics(TableReader t, CaseConfig& c) {
 void readTurbulence(TableReader t, CaseConfig& c) {
   c.sps = t.string("model", "sps", {"sps", "none"}) == "sps";
   c.smagorinsky = t.positive("smagorinsky_constant", 0.18);
+  c.wallLaw.enabled = t.boolean("wall_law", false);
+  c.wallLaw.kappa = t.positive("kappa", 0.41);
+  c.wallLaw.cPlus = t.positive("c_plus", 5.2);
   t.finish();
 }
 
@@ -166,6 +169,8 @@ void readInlet(TableReader t, CaseConfig& c) {
   in.layers = static_cast<int>(t.integer("layers", 1, 20, static_cast<long>(std::ceil(c.reLaplacian - 1e-9))));
   in.depthGaugeOffset = t.positive("depth_gauge_offset", 5.0 * c.spacing);
   in.depthRelaxation = t.positive("depth_relaxation", 0.1);
+  in.minGap = t.number("min_gap", 0.8);
+  if (in.minGap < 0.0 || in.minGap > 1.0) t.fail("min_gap", "the free room a new particle needs is between 0 and 1 spacing");
   t.finish();
 }
 
@@ -278,9 +283,9 @@ CaseConfig loadCase(const std::string& file, const std::vector<std::string>& ove
   TableReader averaging = top.table("averaging");
   if (averaging.has("start") || averaging.has("end")) {
     const double start = averaging.number("start"), end = averaging.number("end", c.endTime);
-    if (!(start >= 0.0 && end > start && end <= c.endTime + 1e-12))
-      averaging.fail("start", "the averaging window needs 0 <= start < end <= time.end_time");
-    c.averagingWindow = std::pair{start, end};
+    if (!(start >= 0.0 && end > start)) averaging.fail("start", "the averaging window needs 0 <= start < end");
+    // A run shortened from the command line keeps what is left of the window.
+    if (start < c.endTime) c.averagingWindow = std::pair{start, std::min(end, c.endTime)};
   }
   averaging.finish();
   top.finish();

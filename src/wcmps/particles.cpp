@@ -26,6 +26,8 @@ void Particles::add(Kind k, const Vec2& position, const Vec2& velocity) {
   n.push_back(0.0);
   kind.push_back(k);
   surface.push_back(0);
+  nx.push_back(0.0f);
+  ny.push_back(0.0f);
 }
 
 void Particles::reserve(std::size_t count) {
@@ -33,6 +35,8 @@ void Particles::reserve(std::size_t count) {
   kind.reserve(count);
   surface.reserve(count);
   id.reserve(count);
+  nx.reserve(count);
+  ny.reserve(count);
 }
 
 std::size_t Particles::count(Kind k) const noexcept {
@@ -57,6 +61,9 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   applyOrder(surface, order, s);
   std::vector<std::uint32_t> ids;
   applyOrder(id, order, ids);
+  std::vector<float> f;
+  applyOrder(nx, order, f);
+  applyOrder(ny, order, f);
 }
 
 }  // namespace wcmps

@@ -27,6 +27,7 @@ struct Particles {
   std::vector<Kind> kind;
   std::vector<std::uint8_t> surface;  // 1 when eq. (22) marks a free-surface particle
   std::vector<std::uint32_t> id;      // stable across re-sorts
+  std::vector<float> nx, ny;          // wall particles: unit normal into the fluid (wall law)
 
   [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
   [[nodiscard]] Vec2 position(std::size_t i) const { return {x[i], y[i]}; }

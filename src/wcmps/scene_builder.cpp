@@ -77,6 +77,11 @@ void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int d
       if (taken.near(q, kMinSpacing * spacing)) continue;
       taken.insert(q);
       ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, q);
+      if (layer == 0) {
+        const Vec2 normal = line.leftNormalAt(q) * (wall.fluidOnLeft ? 1.0 : -1.0);
+        ps.nx.back() = static_cast<float>(normal.x());
+        ps.ny.back() = static_cast<float>(normal.y());
+      }
     }
   }
 }

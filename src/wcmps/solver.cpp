@@ -44,7 +44,7 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       // predicted positions (moved < dl/2 in a step) still find every neighbour.
       grid_(config.domain, std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
       constants_(operatorConstants(config)),
-      viscosity_{config.viscosity, config.sps, config.smagorinsky},
+      viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw},
       boundaries_(config) {
   scratch_.resize(particles_.size());
   grid_.update(particles_);
@@ -78,7 +78,7 @@ std::optional<Instability> Solver::step() {
 void Solver::predict() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Prediction)]);
   nuMax_ = computeEffectiveViscosity(particles_, grid_, constants_, viscosity_, scratch_);
-  viscousAcceleration(particles_, grid_, constants_, scratch_);
+  viscousAcceleration(particles_, grid_, constants_, viscosity_, scratch_);
   const auto count = static_cast<long>(grid_.activeCount());
   const double dt = dt_.dt, gx = config_.gravity.x(), gy = config_.gravity.y();
   Particles& ps = particles_;

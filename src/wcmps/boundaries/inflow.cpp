@@ -43,16 +43,18 @@ void Inflow::addInitialParticles(Particles& ps) const {
 }
 
 void Inflow::measureRowGaps(const Particles& ps) {
-  // Distance from the insertion point x_in to the nearest fluid particle of each row.
+  // Distance from each row's insertion point (x_in, y_k) to the nearest fluid
+  // particle of any row: a neighbour drifting in from the row above counts too.
   rowGap_.assign(travelled_.size(), INFINITY);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != Kind::Fluid) continue;
-    const double gap = ps.x[i] - spec_.x;
-    if (gap < -spacing_ || gap > 2.0 * spacing_) continue;
+    const double dx = ps.x[i] - spec_.x;
+    if (dx < -2.0 * spacing_ || dx > 2.0 * spacing_) continue;
     const int row = rowOf(ps.y[i]);
-    if (row < 1 || row > maxRows_ || std::abs(ps.y[i] - rowY(row)) > 0.5 * spacing_) continue;
-    double& g = rowGap_[static_cast<std::size_t>(row)];
-    g = std::min(g, gap);
+    for (int k = std::max(1, row - 2); k <= std::min(maxRows_, row + 2); ++k) {
+      double& g = rowGap_[static_cast<std::size_t>(k)];
+      g = std::min(g, std::hypot(dx, ps.y[i] - rowY(k)));
+    }
   }
 }
 
@@ -72,8 +74,18 @@ long Inflow::apply(Particles& ps, StoragePool& pool, double dt) {
   long entered = 0;
   if (buffer && spec_.mode == InletMode::Discharge) updateDepth(ps, dt);
 
+  const double edge = buffer ? spec_.x - spec_.layers * spacing_ : spec_.x;
   if (buffer) {
     for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] == Kind::Fluid && ps.x[i] < spec_.x - 0.5 * spacing_ &&
+          (ps.x[i] < edge || ps.y[i] < rowY(rows_) + 0.5 * spacing_)) {
+        // Water that flows back into the buffer's rows, or out past its outer edge,
+        // leaves through the inlet (negative inflow): the buffer alone is inflow there,
+        // and a new buffer particle must never land on a fluid one.
+        pool.release(ps, i);
+        --entered;
+        continue;
+      }
       if (ps.kind[i] != Kind::InflowBuffer) continue;
       const int row = rowOf(ps.y[i]);
       if (row > rows_) {  // the level fell: the row above it is no longer inflow
@@ -92,7 +104,6 @@ long Inflow::apply(Particles& ps, StoragePool& pool, double dt) {
   }
 
   // New particles at the outer edge (buffer) or between the fixed layers and the fluid.
-  const double edge = buffer ? spec_.x - spec_.layers * spacing_ : spec_.x;
   const Kind newKind = buffer ? Kind::InflowBuffer : Kind::Fluid;
   if (!buffer) measureRowGaps(ps);
   for (int k = 1; k <= maxRows_; ++k) {
@@ -105,10 +116,10 @@ long Inflow::apply(Particles& ps, StoragePool& pool, double dt) {
     s += u * dt;
     while (s >= spacing_) {
       // Fixed variant: a particle due on the clock (24) is held back while the fluid
-      // of its row is still closer than 0.95 dl to the insertion point: placed on top
-      // of it, the stiff EOS (gamma = 7) would blow the inlet apart. The delay is
-      // carried in s, so the inflow catches up once the gap opens.
-      if (!buffer && rowGap_[static_cast<std::size_t>(k)] < 0.95 * spacing_ + (s - spacing_)) {
+      // is still closer than min_gap to the insertion point: placed on top of it, the
+      // stiff EOS (gamma = 7) would blow the inlet apart. The delay is carried in s,
+      // so the inflow catches up once the gap opens.
+      if (!buffer && rowGap_[static_cast<std::size_t>(k)] < spec_.minGap * spacing_ + (s - spacing_)) {
         ++heldBack_;
         break;
       }

@@ -11,12 +11,15 @@
 //    outer edge x_in - layers dl and become fluid when they cross x_in. Nothing is
 //    fixed, so nothing reflects them. In discharge mode the depth N dl follows the
 //    water level measured just downstream (relaxed with a time constant) and the
-//    row velocities are scaled so that sum_k u_k dl = q.
+//    row velocities are scaled so that sum_k u_k dl = q. Fluid that flows back into
+//    the buffer's rows or out past its outer edge leaves through the inlet (counted
+//    as negative inflow).
 //  - Fixed (the original variant, Shakibaeinia & Jin 2010): `layers` columns of
 //    fixed InflowFixed particles upstream of x_in (EOS pressure, the row velocity
 //    for the viscous term); new fluid particles appear at x_in between them and
-//    the fluid. A particle is held back while its row's fluid is closer than
-//    0.95 dl to x_in (see apply()); the delay is made up later.
+//    the fluid. A particle is held back while the fluid is closer than
+//    inlet.min_gap spacings to its insertion point (see apply()); the delay is made
+//    up later.
 #pragma once
 
 #include "wcmps/boundaries/storage_pool.hpp"
@@ -32,7 +35,8 @@ class Inflow {
 
   // The inlet particles of the initial state (buffer or fixed layers).
   void addInitialParticles(Particles& ps) const;
-  // Moves the buffer, converts and inserts particles; returns how many became fluid.
+  // Moves the buffer, converts and inserts particles; returns how many became fluid
+  // (less those that flowed back out through the inlet).
   long apply(Particles& ps, StoragePool& pool, double dt);
 
   [[nodiscard]] double depth() const noexcept { return depth_; }

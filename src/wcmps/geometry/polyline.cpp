@@ -79,28 +79,44 @@ Polyline Polyline::offset(double distance) const {
 
 double Polyline::distance(const Vec2& p) const { return std::abs(signedDistance(p)); }
 
-double Polyline::signedDistance(const Vec2& p) const {
-  if (points.size() < 2) return points.empty() ? std::numeric_limits<double>::infinity()
-                                              : (p - points[0]).norm();
-  double best = std::numeric_limits<double>::infinity();
-  double sign = 1.0;
+namespace {
+struct Nearest {
+  double distance;
+  Vec2 point;
+  Vec2 normal;  // left normal, bisected at a shared vertex
+};
+
+Nearest nearest(const std::vector<Vec2>& points, const Vec2& p) {
+  Nearest best{std::numeric_limits<double>::infinity(), Vec2::Zero(), Vec2(0.0, 1.0)};
   for (std::size_t i = 1; i < points.size(); ++i) {
     const Vec2& a = points[i - 1];
     const Vec2& b = points[i];
     const double u = segmentParameter(a, b, p);
     const Vec2 q = a + u * (b - a);
     const double d = (p - q).norm();
-    if (d < best - 1e-14) {
-      best = d;
+    if (d < best.distance - 1e-14) {
       // At a shared vertex the side comes from the angle-bisecting normal, which
       // is what makes the sign right on both sides of a corner.
       Vec2 normal = leftNormal(a, b);
       if (u >= 1.0 && i + 1 < points.size()) normal = (normal + leftNormal(b, points[i + 1])).normalized();
       if (u <= 0.0 && i > 1) normal = (normal + leftNormal(points[i - 2], a)).normalized();
-      sign = (p - q).dot(normal) >= 0.0 ? 1.0 : -1.0;
+      best = {d, q, normal};
     }
   }
-  return sign * best;
+  return best;
+}
+}  // namespace
+
+double Polyline::signedDistance(const Vec2& p) const {
+  if (points.size() < 2) return points.empty() ? std::numeric_limits<double>::infinity()
+                                              : (p - points[0]).norm();
+  const Nearest n = nearest(points, p);
+  return (p - n.point).dot(n.normal) >= 0.0 ? n.distance : -n.distance;
+}
+
+Vec2 Polyline::leftNormalAt(const Vec2& p) const {
+  if (points.size() < 2) return Vec2(0.0, 1.0);
+  return nearest(points, p).normal;
 }
 
 }  // namespace wcmps::geometry

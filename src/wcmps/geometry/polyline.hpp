@@ -24,6 +24,8 @@ struct Polyline {
   [[nodiscard]] double distance(const Vec2& p) const;
   // Signed distance: positive on the left of the direction of travel.
   [[nodiscard]] double signedDistance(const Vec2& p) const;
+  // The unit left normal of the segment nearest to p (bisected at a shared vertex).
+  [[nodiscard]] Vec2 leftNormalAt(const Vec2& p) const;
 };
 
 }  // namespace wcmps::geometry

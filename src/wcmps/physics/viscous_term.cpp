@@ -40,26 +40,49 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourGrid& grid,
   return nuMax;
 }
 
-void viscousAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k, Scratch& scratch) {
+void viscousAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
+                         const ViscositySettings& s, Scratch& scratch) {
   const auto count = static_cast<long>(grid.activeCount());
   const double scale = 2.0 * kDimensions / (k.laplacian.lambda * k.laplacian.n0);
-  const double re = k.reLaplacian;
+  const double re = k.reLaplacian, dl = k.spacing;
+  const bool wallLaw = s.wallLaw.enabled;
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
     const double ui = ps.u[i], vi = ps.v[i], nui = scratch.nuEff[i];
-    double sx = 0.0, sy = 0.0;
+    double fx = 0.0, fy = 0.0;  // fluid and inflow neighbours
+    double wx = 0.0, wy = 0.0;  // wall and dummy neighbours (no slip)
+    std::size_t nearestWall = ps.size();
+    double nearestR2 = 2.25 * dl * dl;  // (1.5 dl)^2
     grid.forEachNeighbour(ps, i, ps.x[i], ps.y[i], re, [&](std::size_t j, double, double, double r2) {
       const Kind kj = ps.kind[j];
       if (kj == Kind::Storage) return;
+      const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
       const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
       const double w = nuij * kernelWeight(std::sqrt(r2), re);
-      sx += (ps.u[j] - ui) * w;
-      sy += (ps.v[j] - vi) * w;
+      (solid ? wx : fx) += (ps.u[j] - ui) * w;
+      (solid ? wy : fy) += (ps.v[j] - vi) * w;
+      if (kj == Kind::Wall && r2 < nearestR2) {
+        nearestR2 = r2;
+        nearestWall = j;
+      }
     });
-    scratch.ax[i] = scale * sx;
-    scratch.ay[i] = scale * sy;
+    double ax = scale * (fx + wx), ay = scale * (fy + wy);
+    if (wallLaw && nearestWall < ps.size()) {
+      const double nx = ps.nx[nearestWall], ny = ps.ny[nearestWall];
+      const double y = (ps.x[i] - ps.x[nearestWall]) * nx + (ps.y[i] - ps.y[nearestWall]) * ny;
+      if (y > 0.0 && y < 1.5 * dl) {
+        const double tx = -ny, ty = nx;
+        const double ut = ui * tx + vi * ty;
+        const double uTau = frictionVelocity(std::abs(ut), y, s.molecular, s.wallLaw);
+        const double shear = -std::copysign(uTau * uTau / dl, ut);
+        ax = scale * fx + shear * tx;
+        ay = scale * fy + shear * ty;
+      }
+    }
+    scratch.ax[i] = ax;
+    scratch.ay[i] = ay;
   }
 }
 

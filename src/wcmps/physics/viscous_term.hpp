@@ -4,8 +4,15 @@
 // nu = nu_molecular + nu_t and nu_t is the Smagorinsky SPS viscosity (3)-(4) from
 // the velocity gradient (9). Wall and dummy particles carry u = 0 (no slip) and
 // take the fluid particle's own viscosity.
+//
+// With the wall law (23) on, a fluid particle whose nearest wall particle lies less
+// than 1.5 dl from it along the wall normal (the first particle row: it sits one
+// spacing from the wall particles) leaves its wall and dummy neighbours out of the
+// Laplacian and feels the wall shear instead: a = -(u_tau^2 / dl) t sign(u.t),
+// the force tau_w dl on a particle of volume dl^2, t the wall tangent.
 #pragma once
 
+#include "wcmps/physics/wall_law.hpp"
 #include "wcmps/sweep_context.hpp"
 
 namespace wcmps {
@@ -14,6 +21,7 @@ struct ViscositySettings {
   double molecular = 1.0e-6;
   bool sps = true;
   double smagorinsky = 0.18;
+  WallLawSettings wallLaw;
 };
 
 // Fills scratch.nuEff for fluid particles; returns the largest value.
@@ -21,6 +29,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourGrid& grid,
                                  const ViscositySettings& s, Scratch& scratch);
 
 // Fills scratch.ax/ay with the viscous acceleration of every fluid particle.
-void viscousAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k, Scratch& scratch);
+void viscousAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
+                         const ViscositySettings& s, Scratch& scratch);
 
 }  // namespace wcmps
