@@ -61,7 +61,7 @@ struct InletSpec {
   int layers = 0;              // buffer length / fixed inlet thickness in spacings
   double depthGaugeOffset = 0.0;  // discharge mode: depth measured this far downstream (m)
   double depthRelaxation = 0.1;   // s, discharge mode: time constant of the depth update
-  double minGap = 0.8;            // fixed: free room (spacings) a new particle needs
+  double minGap = 0.95;           // fixed: free room (spacings) a new particle needs
 };
 
 struct OutletSpec {

@@ -169,7 +169,7 @@ void readInlet(TableReader t, CaseConfig& c) {
   in.layers = static_cast<int>(t.integer("layers", 1, 20, static_cast<long>(std::ceil(c.reLaplacian - 1e-9))));
   in.depthGaugeOffset = t.positive("depth_gauge_offset", 5.0 * c.spacing);
   in.depthRelaxation = t.positive("depth_relaxation", 0.1);
-  in.minGap = t.number("min_gap", 0.8);
+  in.minGap = t.number("min_gap", 0.95);
   if (in.minGap < 0.0 || in.minGap > 1.0) t.fail("min_gap", "the free room a new particle needs is between 0 and 1 spacing");
   t.finish();
 }
@@ -242,13 +242,16 @@ CaseConfig loadCase(const std::string& file, const std::vector<std::string>& ove
   readBed(top.table("bed"), c);
   readMesh(top.table("mesh"), c);
   if (c.walls.empty()) top.fail("walls", "at least one [[walls]] polyline (or a [bed]) is required");
-  const Box wallBox = boundingBox(c.walls);
+  Box wallBox = boundingBox(c.walls);
   readFluid(top.tableArray("fluid"), c, wallBox);
   if (c.fluid.empty()) top.fail("fluid", "at least one [[fluid]] block is required");
   readInlet(top.table("inlet"), c);
   readOutlet(top.table("outlet"), c);
   // The outlet wall stands three outlet depths high, whatever the other walls do.
-  if (c.outlet.type == OutletType::Depth) c.walls.push_back(outletWall(c.outlet, c.outlet.bed + 3.0 * c.outlet.depth));
+  if (c.outlet.type == OutletType::Depth) {
+    c.walls.push_back(outletWall(c.outlet, c.outlet.bed + 3.0 * c.outlet.depth));
+    wallBox = boundingBox(c.walls);
+  }
   TableReader storage = top.table("storage");
   {
     double fluidEstimate = 0.0;

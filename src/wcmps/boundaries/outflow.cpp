@@ -23,14 +23,13 @@ long Outflow::apply(Particles& ps, std::size_t activeCount, StoragePool& pool) {
     }
     return left;
   }
-  // Depth variant: the level in a zone of three columns before the outlet wall.
-  const double zone = spec_.x - 3.0 * spacing_, column = spec_.x - 1.25 * spacing_;
-  double top = -INFINITY;
-  for (std::size_t i = 0; i < activeCount; ++i)
-    if (ps.kind[i] == Kind::Fluid && ps.x[i] > zone) top = std::max(top, ps.y[i]);
-  if (!(top - spec_.bed > spec_.depth)) return 0;
+  // Depth variant: next to the outlet wall (within two spacings of it) a particle
+  // that rises above the prescribed depth's top row (rows on bed + k dl, N dl deep)
+  // leaves. Emptying whole columns instead sucks the water into the hole and jets it
+  // up the wall.
+  const double zone = spec_.x - 2.0 * spacing_, ceiling = spec_.bed + spec_.depth + 0.5 * spacing_;
   for (std::size_t i = 0; i < activeCount; ++i) {
-    if (ps.kind[i] == Kind::Fluid && ps.x[i] > column) {
+    if (ps.kind[i] == Kind::Fluid && ps.x[i] > zone && ps.y[i] > ceiling) {
       pool.release(ps, i);
       ++left;
     }

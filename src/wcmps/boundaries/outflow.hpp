@@ -3,9 +3,8 @@
 //    crosses the outlet plane x_out (or falls below sink_y, a falling nappe) goes
 //    back to storage, so the water leaves as the downstream hydraulics let it.
 //  - Depth (the original variant): an outlet wall at x_out with its dummy layers;
-//    while the water next to it stands deeper than the prescribed depth, the fluid
-//    particles of the column next to the wall go back to storage, which holds the
-//    outlet depth at the prescribed value.
+//    fluid particles next to it that rise above the prescribed depth go back to
+//    storage, which holds the outlet depth at the prescribed value.
 #pragma once
 
 #include "wcmps/boundaries/storage_pool.hpp"
