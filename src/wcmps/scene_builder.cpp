@@ -86,27 +86,73 @@ void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int d
   }
 }
 
+namespace {
+// The depth a fluid column of lattice depth d is squeezed to by the hydrostatic
+// pressure: the EOS (20) gives p = rho g d where the spacing is compressed by
+// f(d) = (1 + a d)^(-1/gamma), a = rho g / k, so d' = integral_0^d f =
+// ((1 + a d)^(1 - 1/gamma) - 1) / (a (1 - 1/gamma)).
+struct HydrostaticCompression {
+  double a, e;
+  HydrostaticCompression(const CaseConfig& c)
+      : a(c.density * std::abs(c.gravity.y()) / c.eos.stiffness()), e(1.0 - 1.0 / c.eos.gamma) {}
+  [[nodiscard]] double depth(double d) const { return (std::pow(1.0 + a * d, e) - 1.0) / (a * e); }
+  // A particle at height y over a bed at `bed` under a surface at `surface` moves
+  // down with the compressed layers beneath it.
+  [[nodiscard]] double height(double y, double bed, double surface) const {
+    return bed + depth(surface - bed) - depth(surface - y);
+  }
+};
+
+bool insideBlock(const FluidBlock& b, const Vec2& q) {
+  const double tol = 1e-9;
+  return q.x() >= b.min.x() - tol && q.x() <= b.max.x() + tol && q.y() >= b.min.y() - tol && q.y() <= b.max.y() + tol;
+}
+}  // namespace
+
 void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) {
   const double dl = c.spacing;
-  const OccupancyGrid taken = occupancyOf(ps, dl);
-  const auto first = [&](double lo, double origin) { return static_cast<long>(std::ceil((lo - origin) / dl - 1e-9)); };
-  const auto last = [&](double hi, double origin) { return static_cast<long>(std::floor((hi - origin) / dl + 1e-9)); };
-  const long i0 = first(block.min.x(), c.latticeOrigin.x()), i1 = last(block.max.x(), c.latticeOrigin.x());
-  const long j0 = first(block.min.y(), c.latticeOrigin.y()), j1 = last(block.max.y(), c.latticeOrigin.y());
-  // Hydrostatic start: the EOS (20) gives p = rho g d where the particles sit
-  // compressed by f(d) = (1 + a d)^(-1/gamma), a = rho g / k; a depth d of the
-  // lattice maps to d' = integral_0^d f = ((1 + a d)^(1 - 1/gamma) - 1) / (a (1 - 1/gamma)).
-  const double surface = c.latticeOrigin.y() + (static_cast<double>(j1) + 0.5) * dl;
-  const double a = c.density * std::abs(c.gravity.y()) / c.eos.stiffness(), e = 1.0 - 1.0 / c.eos.gamma;
-  const auto compressedDepth = [&](double d) { return (std::pow(1.0 + a * d, e) - 1.0) / (a * e); };
+  OccupancyGrid taken = occupancyOf(ps, dl);
+  const std::size_t first = ps.size();
+  auto place = [&](const Vec2& q) {
+    taken.insert(q);
+    ps.add(Kind::Fluid, q, block.velocity);
+  };
+  // Over a bed that is not on the lattice (clip_to_walls), the first rows follow the
+  // walls: offset curves at k dl resampled at dl, so a fluid particle on a curved bed
+  // sees the same neighbourhood as on a flat one. The lattice fills the rest.
+  const int fittedLayers = block.clipToWalls ? 2 : 0;
+  for (int layer = 1; layer <= fittedLayers; ++layer)
+    for (const auto& w : c.walls) {
+      const geometry::Polyline line = asPolyline(w).offset((w.fluidOnLeft ? 1.0 : -1.0) * layer * dl);
+      for (const Vec2& q : line.resample(dl)) {
+        if (!insideBlock(block, q)) continue;
+        if (fluidSideDistance(c.walls, q) < (layer - 0.25) * dl) continue;  // folded offset or another wall
+        if (taken.near(q, kMinWallGap * dl)) continue;
+        place(q);
+      }
+    }
+  const double minDistance = (fittedLayers > 0 ? fittedLayers + kMinWallGap : kMinWallGap) * dl;
+  const auto firstIndex = [&](double lo, double origin) { return static_cast<long>(std::ceil((lo - origin) / dl - 1e-9)); };
+  const auto lastIndex = [&](double hi, double origin) { return static_cast<long>(std::floor((hi - origin) / dl + 1e-9)); };
+  const long i0 = firstIndex(block.min.x(), c.latticeOrigin.x()), i1 = lastIndex(block.max.x(), c.latticeOrigin.x());
+  const long j0 = firstIndex(block.min.y(), c.latticeOrigin.y()), j1 = lastIndex(block.max.y(), c.latticeOrigin.y());
   for (long j = j0; j <= j1; ++j)
     for (long i = i0; i <= i1; ++i) {
-      Vec2 q = c.latticeOrigin + dl * Vec2(static_cast<double>(i), static_cast<double>(j));
-      if (fluidSideDistance(c.walls, q) < kMinWallGap * dl) continue;
+      const Vec2 q = c.latticeOrigin + dl * Vec2(static_cast<double>(i), static_cast<double>(j));
+      if (fluidSideDistance(c.walls, q) < minDistance) continue;
       if (taken.near(q, kMinWallGap * dl)) continue;
-      if (block.hydrostatic) q.y() = surface - compressedDepth(surface - q.y());
-      ps.add(Kind::Fluid, q, block.velocity);
+      place(q);
     }
+  if (!block.hydrostatic) return;
+  // Hydrostatic start: squeeze each column towards its bed (the block's floor, or
+  // the scene's bed under it), the surface half a spacing above the top row.
+  const HydrostaticCompression squeeze(c);
+  const double surface = c.latticeOrigin.y() + (static_cast<double>(j1) + 0.5) * dl;
+  for (std::size_t i = first; i < ps.size(); ++i) {
+    double bed = block.min.y();
+    if (c.bed && ps.x[i] >= c.bed->xMin() && ps.x[i] <= c.bed->xMax()) bed = std::max(bed, c.bed->bedHeight(ps.x[i]));
+    ps.y[i] = squeeze.height(ps.y[i], std::min(bed, ps.y[i]), surface);
+  }
 }
 
 Particles buildParticles(const CaseConfig& c) {
