@@ -26,6 +26,7 @@ wcmps_test_area(geometry_tests geometry wcmps_geometry)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
   add_subdirectory(compare)
 endif()
+add_subdirectory(foam)
 
 # A tiny consumer project built against the installed tree (find_package(wcmps)).
 add_test(NAME install_consumer

@@ -1,0 +1,25 @@
+# interFoam (VOF) cases of foamCases/: generated meshes up to date, every mesh builds and
+# passes checkMesh, short coarse runs of the dam break and the smallest spillway end cleanly
+# and conserve water. OpenFOAM v1912 is Debian's 'openfoam' package; without it the OpenFOAM
+# tests report "skipped" (exit 77). foam_test.sh says what each test does.
+set(FOAM_TEST ${CMAKE_CURRENT_SOURCE_DIR}/foam_test.sh)
+set(FOAM_CASES ${PROJECT_SOURCE_DIR}/foamCases)
+
+# The committed blockMeshDicts equal what the geometry module writes now (needs the driver:
+# run ctest after building, e.g. scripts/test or 'cmake --build build').
+add_test(NAME foam_blockMeshDicts_current
+  COMMAND bash ${FOAM_TEST} dicts ${FOAM_CASES} $<TARGET_FILE:wcmps_app>)
+
+foreach(case damBreak ogee45_H100 ogee45_H133 ogee60_H075 ogee60_H100 ogee60_H150
+             curvedBed_q1115 curvedBed_q0375)
+  add_test(NAME foam_mesh_${case} COMMAND bash ${FOAM_TEST} mesh ${FOAM_CASES} ${case})
+  set_tests_properties(foam_mesh_${case} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Short coarse runs: a few tenths of a second of simulated time, ~1000-6000 cells.
+add_test(NAME foam_run_damBreak COMMAND bash ${FOAM_TEST} run ${FOAM_CASES} damBreak 0.3)
+add_test(NAME foam_run_ogee45_H100 COMMAND bash ${FOAM_TEST} run ${FOAM_CASES} ogee45_H100 0.5)
+set_tests_properties(foam_run_damBreak foam_run_ogee45_H100 PROPERTIES TIMEOUT 600)
+
+get_property(foam_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${foam_tests} PROPERTIES SKIP_RETURN_CODE 77 LABELS foam)

@@ -1,0 +1,84 @@
+#!/bin/bash
+# ctest driver for foamCases/ (see tests/foam/CMakeLists.txt). Every OpenFOAM step runs in a
+# temporary copy of the case (with foamCases/tools beside it), never in the source tree.
+#
+#   foam_test.sh dicts FOAMCASES WCMPS      committed blockMeshDicts == 'wcmps geometry' now;
+#                                           case parameters == mpsCases/*.toml
+#   foam_test.sh mesh  FOAMCASES CASE       every mesh level (and mesh type) builds and
+#                                           passes checkMesh; cartesian meshes axis-aligned
+#   foam_test.sh run   FOAMCASES CASE T     coarse run to T s: 'End', continuity, water balance
+# Exit 77 (ctest: skipped) when OpenFOAM is not installed.
+set -u
+what=$1; foam=$(cd "$2" && pwd); shift 2
+export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3
+
+needFoam() {
+    if ! command -v blockMesh > /dev/null || [ ! -f "$WM_PROJECT_DIR/etc/controlDict" ]; then
+        echo "OpenFOAM (blockMesh, $WM_PROJECT_DIR) not found: skipped"; exit 77
+    fi
+}
+copyCase() {   # copyCase CASE -> prints the copy's folder
+    local tmp
+    tmp=$(mktemp -d "${TMPDIR:-/tmp}/foamtest.XXXXXX")
+    cp -r "$foam/tools" "$foam/$1" "$tmp/"
+    (cd "$tmp/$1" && ./Allclean)
+    echo "$tmp"
+}
+
+case $what in
+dicts)
+    wcmps=$1
+    "$foam/tools/blockMeshDicts.sh" "$wcmps" check || exit 1
+    "$py" "$(dirname "$0")/check_case_parameters.py" "$foam" "$foam/../mpsCases"
+    ;;
+mesh)
+    needFoam
+    c=$1
+    tmp=$(copyCase "$c"); trap 'rm -rf "$tmp"' EXIT
+    cd "$tmp/$c" || exit 1
+    types="cartesian bodyFitted"
+    grep -q '^caseCurvedBed=no' Allrun && types=cartesian
+    status=0
+    for level in coarse medium fine; do
+        for type in $types; do
+            ./Allclean
+            if ! ./Allrun -mesh $level -meshType $type -meshOnly > log.Allrun 2>&1; then
+                echo "FAIL $c $level $type:"; cat log.Allrun; status=1; continue
+            fi
+            cells=$(awk '/^ +cells:/ {print $2; exit}' log.checkMesh)
+            nonorth=$(awk '/Mesh non-orthogonality Max:/ {print $4; exit}' log.checkMesh)
+            patches=$(awk '/^Checking patch topology/ {p=1; next} p && NF==0 {exit} p && $1 != "Patch" {printf "%s ", $1}' log.checkMesh)
+            echo "ok   $c $level $type: $cells cells, max non-orthogonality $nonorth deg, patches: $patches"
+            for p in bed atmosphere frontAndBack; do
+                echo " $patches " | grep -q " $p " || { echo "FAIL: no patch $p"; status=1; }
+            done
+            if [ "$type" = cartesian ] && ! awk -v n="$nonorth" 'BEGIN {exit !(n + 0 < 1e-6)}'; then
+                echo "FAIL: the $type mesh is not axis-aligned (non-orthogonality $nonorth)"; status=1
+            fi
+        done
+    done
+    exit $status
+    ;;
+run)
+    needFoam
+    c=$1; T=$2
+    tmp=$(copyCase "$c"); trap 'rm -rf "$tmp"' EXIT
+    cd "$tmp/$c" || exit 1
+    t0=$SECONDS
+    if ! ./Allrun -mesh coarse -endTime "$T" > log.Allrun 2>&1; then
+        echo "FAIL: Allrun"; cat log.Allrun; exit 1
+    fi
+    cat log.Allrun
+    echo "Allrun took $((SECONDS - t0)) s"
+    tail -n 3 log.interFoam | grep -q '^End' || { echo "FAIL: interFoam did not end"; exit 1; }
+    # Water balance: volume change vs the integrated boundary fluxes, to 1e-5 of the water
+    # volume (measured: ~1e-7); continuity 'sum local' below 1e-2 (a blow-up gives > 1).
+    "$py" "$foam/tools/foamSummary.py" . --check-balance 1e-5 --check-continuity 1e-2 \
+        > log.check 2>&1; rc=$?
+    grep -E "check|CHECK" log.check
+    exit $rc
+    ;;
+*)
+    echo "foam_test.sh: unknown test '$what'" >&2; exit 2 ;;
+esac
