@@ -4,6 +4,7 @@
 #include "wcmps/case_loader.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
+#include "wcmps/io/checkpoint.hpp"
 #include "wcmps/run.hpp"
 #include "wcmps/scene_builder.hpp"
 #include "wcmps/solver.hpp"
@@ -87,8 +88,12 @@ int commandRun(const std::vector<std::string>& args) {
   std::string outDir;
   int threads = 0;
   double endTime = 0.0;
+  double checkpointInterval = -1.0;
+  std::string restartDir;
   po::options_description visible = caseOptions(a);
-  visible.add_options()("out", po::value(&outDir), "output directory (default runs/<case name>)")(
+  visible.add_options()("out", po::value(&outDir), "output directory (default runs/<case name>, or the --restart directory)")(
+      "restart", po::value(&restartDir), "continue from the newest complete checkpoint in DIR")(
+      "checkpoint-interval", po::value(&checkpointInterval), "simulated seconds between checkpoints (overrides time.checkpoint_interval)")(
       "threads", po::value(&threads), "OpenMP threads (default: all cores)")(
       "end-time", po::value(&endTime), "override time.end_time (s)");
   if (!parse(args, visible, a, "run")) return 0;
@@ -97,7 +102,9 @@ int commandRun(const std::vector<std::string>& args) {
   const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  const wcmps::RunResult r = wcmps::runCase(config, {outDir, threads, true});
+  wcmps::RunOptions options{outDir, threads, true, restartDir, std::nullopt};
+  if (checkpointInterval >= 0.0) options.checkpointInterval = checkpointInterval;
+  const wcmps::RunResult r = wcmps::runCase(config, options);
   if (r.instability) {
     const auto& bad = *r.instability;
     std::cerr << "wcmps: run unstable at step " << bad.step << ", t = " << bad.time << " s: particle " << bad.particle
@@ -200,6 +207,9 @@ int main(int argc, char** argv) {
     std::cerr << "wcmps: " << e.what() << '\n';
     return kBadInput;
   } catch (const po::error& e) {
+    std::cerr << "wcmps: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const wcmps::CheckpointError& e) {
     std::cerr << "wcmps: " << e.what() << '\n';
     return kBadInput;
   } catch (const wcmps::OutputError& e) {

@@ -90,6 +90,8 @@ struct MeshSpec {
 struct CaseConfig {
   std::string name;
   std::filesystem::path file;
+  std::string canonical;  // the resolved case as TOML, less end time and checkpoint interval
+  double checkpointInterval = 0.0;  // s; 0: no checkpoints
 
   // particles
   double spacing = 0.0;

@@ -89,6 +89,8 @@ void readTime(TableReader t, CaseConfig& c) {
   c.timeControl.maxDt = t.positive("max_dt", 1.0e-3);
   c.outputInterval = t.positive("output_interval", c.endTime / 20.0);
   c.probeInterval = t.positive("probe_interval", c.outputInterval / 10.0);
+  c.checkpointInterval = t.number("checkpoint_interval", 0.0);
+  if (c.checkpointInterval < 0.0) t.fail("checkpoint_interval", "must be positive (or 0: no checkpoints)");
   t.finish();
 }
 
@@ -226,6 +228,17 @@ CaseConfig loadCase(const std::string& file, const std::vector<std::string>& ove
 
   CaseConfig c;
   c.file = file;
+  {
+    // What a checkpoint must match: the case as resolved, less what a restart may change.
+    toml::table canonical = root;
+    if (toml::table* time = canonical["time"].as_table()) {
+      time->erase("end_time");
+      time->erase("checkpoint_interval");
+    }
+    std::ostringstream text;
+    text << canonical;
+    c.canonical = text.str();
+  }
   TableReader top(root, file, "");
   c.name = top.string("name", std::filesystem::path(file).stem().string());
   if (c.name.empty() || c.name.find_first_of("/\\ \t\n") != std::string::npos || c.name == "." || c.name == "..")

@@ -17,6 +17,8 @@ struct RunOptions {
   std::filesystem::path outDir;  // empty: runs/<case name>
   int threads = 0;               // 0: OpenMP default
   bool progress = false;         // a progress line on stderr
+  std::filesystem::path restartFrom;  // continue from the newest checkpoint here
+  std::optional<double> checkpointInterval;  // overrides time.checkpoint_interval
 };
 
 enum class RunStatus { Ok, Unstable, StorageExhausted, Interrupted };

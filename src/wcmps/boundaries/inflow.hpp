@@ -42,6 +42,19 @@ class Inflow {
   [[nodiscard]] double depth() const noexcept { return depth_; }
   [[nodiscard]] double rowVelocity(int row) const;  // row 1..N
   [[nodiscard]] int rows() const noexcept { return rows_; }
+  struct State {
+    double depth = 0.0;
+    int rows = 0;
+    long heldBack = 0;
+    std::vector<double> travelled;
+  };
+  [[nodiscard]] State state() const { return {depth_, rows_, heldBack_, travelled_}; }
+  void restore(const State& s) {
+    depth_ = s.depth;
+    rows_ = s.rows;
+    heldBack_ = s.heldBack;
+    if (s.travelled.size() == travelled_.size()) travelled_ = s.travelled;
+  }
   // Fixed variant: insertions held back a step because the row's fluid was too close.
   [[nodiscard]] long heldBack() const noexcept { return heldBack_; }
 

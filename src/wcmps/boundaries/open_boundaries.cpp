@@ -38,6 +38,25 @@ double OpenBoundaries::rate(double t0, double t1, bool in) const {
   return static_cast<double>(cb - ca) * spacing_ * spacing_ / (tb - ta);
 }
 
+OpenBoundaries::State OpenBoundaries::state() const {
+  State s;
+  if (inflow_) s.inflow = inflow_->state();
+  s.available = pool_.available();
+  s.fewest = pool_.fewest();
+  s.inflowTotal = inflowTotal_;
+  s.outflowTotal = outflowTotal_;
+  s.history = history_;
+  return s;
+}
+
+void OpenBoundaries::restore(const State& s) {
+  if (inflow_) inflow_->restore(s.inflow);
+  pool_.restore(s.available, s.fewest);
+  inflowTotal_ = s.inflowTotal;
+  outflowTotal_ = s.outflowTotal;
+  history_ = s.history;
+}
+
 double OpenBoundaries::dischargeIn(double t0, double t1) const { return rate(t0, t1, true); }
 double OpenBoundaries::dischargeOut(double t0, double t1) const { return rate(t0, t1, false); }
 

@@ -13,7 +13,22 @@
 namespace wcmps {
 
 class OpenBoundaries {
+  struct Sample {
+    double time;
+    long in, out;  // cumulative counts
+  };
+
  public:
+  // What a checkpoint keeps (the rest follows from the case).
+  struct State {
+    Inflow::State inflow;
+    long available = -1, fewest = -1;
+    long inflowTotal = 0, outflowTotal = 0;
+    std::vector<Sample> history;
+  };
+  [[nodiscard]] State state() const;
+  void restore(const State& s);
+
   explicit OpenBoundaries(const CaseConfig& config);
 
   [[nodiscard]] bool active() const noexcept { return inflow_.has_value() || outflow_.has_value(); }
@@ -32,10 +47,6 @@ class OpenBoundaries {
   [[nodiscard]] double dischargeOut(double t0, double t1) const;
 
  private:
-  struct Sample {
-    double time;
-    long in, out;  // cumulative counts
-  };
   [[nodiscard]] double rate(double t0, double t1, bool in) const;
 
   double spacing_;

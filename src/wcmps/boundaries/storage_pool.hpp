@@ -32,6 +32,10 @@ class StoragePool {
 
   [[nodiscard]] long available() const noexcept { return available_; }
   [[nodiscard]] long fewest() const noexcept { return fewest_; }
+  void restore(long available, long fewest) noexcept {
+    available_ = available;
+    fewest_ = fewest;
+  }
   // Throws std::logic_error when the count kept here differs from the particles'.
   void verify(const Particles& ps) const;
 

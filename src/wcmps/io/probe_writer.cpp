@@ -3,6 +3,7 @@
 #include "wcmps/io/atomic_file.hpp"
 
 #include <algorithm>
+#include <string>
 #include <cmath>
 #include <limits>
 
@@ -16,14 +17,25 @@ double surfaceElevation(const Particles& ps, double x, double spacing) {
 }
 
 ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<Probe>& probes,
-                         const std::vector<Gauge>& gauges, double spacing)
-    : file_(file), probes_(probes), gauges_(gauges), spacing_(spacing), out_(file) {
+                         const std::vector<Gauge>& gauges, double spacing, double resumeAfter)
+    : file_(file), probes_(probes), gauges_(gauges), spacing_(spacing) {
+  std::string header = "time";
+  for (const auto& p : probes_) header += "," + p.name + ".p," + p.name + ".ux," + p.name + ".uy";
+  for (const auto& g : gauges_) header += "," + g.name + ".eta";
+  std::vector<std::string> kept;
+  if (resumeAfter >= 0.0) {
+    // A restart keeps what was sampled up to its checkpoint; later rows are redone.
+    std::ifstream old(file);
+    std::string line;
+    if (std::getline(old, line) && line == header)
+      while (std::getline(old, line))
+        if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= resumeAfter * (1.0 + 1e-12)) kept.push_back(line);
+  }
+  out_.open(file, std::ios::trunc);
   if (!out_) throw OutputError(file.string() + ": cannot create the probe file");
   out_.precision(10);
-  out_ << "time";
-  for (const auto& p : probes_) out_ << ',' << p.name << ".p," << p.name << ".ux," << p.name << ".uy";
-  for (const auto& g : gauges_) out_ << ',' << g.name << ".eta";
-  out_ << '\n';
+  out_ << header << '\n';
+  for (const auto& line : kept) out_ << line << '\n';
 }
 
 void ProbeWriter::write(double time, const Particles& ps, const NeighbourGrid& grid, double re) {

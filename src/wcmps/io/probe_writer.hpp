@@ -18,8 +18,9 @@ namespace wcmps {
 
 class ProbeWriter {
  public:
+  // resumeAfter >= 0: keep the rows of an existing file up to that time and append.
   ProbeWriter(const std::filesystem::path& file, const std::vector<Probe>& probes, const std::vector<Gauge>& gauges,
-              double spacing);
+              double spacing, double resumeAfter = -1.0);
   void write(double time, const Particles& ps, const NeighbourGrid& grid, double re);
   void flush();
 

@@ -24,6 +24,8 @@ class ParticleSeriesWriter {
   // Writes particles_<index>.vtp and the updated particles.pvd; returns the .vtp path.
   std::filesystem::path write(const Particles& ps, double time);
   [[nodiscard]] std::size_t count() const noexcept { return entries_.size(); }
+  [[nodiscard]] const std::vector<std::pair<double, std::string>>& entries() const noexcept { return entries_; }
+  void resume(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
 
  private:
   void writeCollection() const;

@@ -1,0 +1,43 @@
+// Solver state for checkpoints (issue: checkpoint and restart). Kept apart from the
+// step so the algorithm in solver.cpp reads as SPEC §3.
+#include "wcmps/solver.hpp"
+
+namespace wcmps {
+
+SolverState Solver::saveState() {
+  // A fresh sort puts the particles in the order a restored run starts from, and
+  // resets the sort schedule the same way in both runs.
+  grid_.update(particles_);
+  drift_ = 0.0;
+  lastSort_ = steps_;
+  ++sorts_;
+  SolverState s;
+  s.particles = particles_;
+  s.time = time_;
+  s.steps = steps_;
+  s.dt = dt_;
+  s.nuMax = nuMax_;
+  s.accelerationMax = accelerationMax_;
+  s.runMaxDensityError = runMaxDensityError_;
+  s.boundaries = boundaries_.state();
+  return s;
+}
+
+void Solver::restoreState(SolverState s) {
+  particles_ = std::move(s.particles);
+  time_ = s.time;
+  steps_ = s.steps;
+  dt_ = s.dt;
+  nuMax_ = s.nuMax;
+  accelerationMax_ = s.accelerationMax;
+  runMaxDensityError_ = s.runMaxDensityError;
+  boundaries_.restore(s.boundaries);
+  scratch_.resize(particles_.size());
+  grid_.update(particles_);  // already sorted: the order stays, the cells are rebuilt
+  drift_ = 0.0;
+  lastSort_ = steps_;
+  lastGood_ = particles_;
+  lastGoodTime_ = time_;
+}
+
+}  // namespace wcmps

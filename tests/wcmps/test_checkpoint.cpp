@@ -1,0 +1,111 @@
+// Checkpoint and restart: a run killed with SIGKILL at an arbitrary moment and
+// restarted ends bit for bit where the uninterrupted run ends; SIGTERM stops
+// cleanly with a checkpoint; a checkpoint of another case, or a damaged one, is
+// refused with a clear message.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace wcmps::test;
+
+extern char** environ;
+
+namespace {
+const std::string kCase = sourcePath("mpsCases/channel.toml");
+const std::string kArgs = " --threads 2 --end-time 0.2 --checkpoint-interval 0.04";
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool hasCheckpoint(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".bin") return true;
+  return false;
+}
+
+// Starts the driver, waits until it has written a checkpoint, lets it run a
+// little longer, then sends `signal`. Returns the exit status.
+int runAndSignal(const fs::path& out, int signal, int extraMilliseconds) {
+  std::vector<std::string> args{WCMPS_EXE, "run", kCase, "--out", out.string(), "--threads", "2", "--end-time", "0.2",
+                                "--checkpoint-interval", "0.04"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, WCMPS_EXE, &actions, nullptr, argv.data(), environ) != 0) return -1;
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  while (!hasCheckpoint(out)) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;  // finished first
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(extraMilliseconds));
+  kill(pid, signal);
+  waitpid(pid, &status, 0);
+  return status;
+}
+}  // namespace
+
+TEST(Checkpoint, KilledAndRestartedRunEndsBitForBitLikeTheUninterruptedOne) {
+  const fs::path whole = scratchDir("checkpoint-whole"), killed = scratchDir("checkpoint-killed");
+  ASSERT_EQ(runDriver("run '" + kCase + "' --out '" + whole.string() + "'" + kArgs).exitCode, 0);
+  std::mt19937 rng(std::random_device{}());
+  const int delay = std::uniform_int_distribution<int>(0, 1000)(rng);
+  const int status = runAndSignal(killed, SIGKILL, delay);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (delay " << delay << " ms)";
+  const auto r = runDriver("run '" + kCase + "' --restart '" + killed.string() + "'" + kArgs);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string name = "checkpoint_000002000.bin";  // the end of the run: 0.2 s at dt = 1e-4 s
+  ASSERT_TRUE(fs::exists(whole / name));
+  ASSERT_TRUE(fs::exists(killed / name));
+  EXPECT_TRUE(bytes(whole / name) == bytes(killed / name)) << "killed after " << delay << " ms: final states differ";
+  // The outputs line up as well: the same series and probe rows.
+  EXPECT_EQ(bytes(whole / "particles.pvd"), bytes(killed / "particles.pvd"));
+  EXPECT_EQ(bytes(whole / "probes.csv"), bytes(killed / "probes.csv"));
+}
+
+TEST(Checkpoint, SigtermStopsCleanlyWithACheckpoint) {
+  const fs::path out = scratchDir("checkpoint-term");
+  const int status = runAndSignal(out, SIGTERM, 200);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_NE(bytes(out / "summary.json").find("\"status\" : \"interrupted\""), std::string::npos);
+  EXPECT_TRUE(hasCheckpoint(out));
+}
+
+TEST(Checkpoint, ForeignOrDamagedCheckpointsAreRefused) {
+  const fs::path out = scratchDir("checkpoint-foreign");
+  ASSERT_EQ(runDriver("run '" + kCase + "' --out '" + out.string() + "' --threads 2 --end-time 0.01 --checkpoint-interval 0.005").exitCode, 0);
+  // Another case (a different spacing is a different case).
+  auto r = runDriver("run '" + kCase + "' --restart '" + out.string() + "' --set particles.spacing=0.0125");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("another case"), std::string::npos) << r.output;
+  // Truncate every checkpoint: nothing complete is left to restart from.
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.path().extension() == ".bin") fs::resize_file(e.path(), fs::file_size(e.path()) / 2);
+  r = runDriver("run '" + kCase + "' --restart '" + out.string() + "' --end-time 0.02");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("no complete checkpoint"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+}
