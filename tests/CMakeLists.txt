@@ -23,7 +23,7 @@ endfunction()
 
 wcmps_test_area(wcmps_tests wcmps wcmps)
 wcmps_test_area(geometry_tests geometry wcmps_geometry)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
+if(WCMPS_BUILD_COMPARE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
   add_subdirectory(compare)
 endif()
 add_subdirectory(foam)

@@ -102,6 +102,7 @@ int commandRun(const std::vector<std::string>& args) {
   const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
+  std::signal(SIGXFSZ, SIG_IGN);  // past a file-size limit a write fails (EFBIG) and is reported
   wcmps::RunOptions options{outDir, threads, true, restartDir, std::nullopt};
   if (checkpointInterval >= 0.0) options.checkpointInterval = checkpointInterval;
   const wcmps::RunResult r = wcmps::runCase(config, options);

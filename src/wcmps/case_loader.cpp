@@ -222,8 +222,24 @@ double estimatedParticles(const CaseConfig& c) {
 
 }  // namespace
 
+namespace {
+CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::vector<std::string>& overrides);
+}  // namespace
+
 CaseConfig loadCase(const std::string& file, const std::vector<std::string>& overrides) {
-  toml::table root = parseToml(file);
+  return loadCaseTable(parseToml(file), file, overrides);
+}
+
+CaseConfig loadCaseText(std::string_view text, const std::string& name, const std::vector<std::string>& overrides) {
+  try {
+    return loadCaseTable(toml::parse(text, name), name, overrides);
+  } catch (const toml::parse_error& e) {
+    throw CaseError(locate(name, e.source(), "", std::string("not valid TOML: ") + std::string(e.description())));
+  }
+}
+
+namespace {
+CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) applyOverride(root, o);
 
   CaseConfig c;
@@ -319,5 +335,6 @@ CaseConfig loadCase(const std::string& file, const std::vector<std::string>& ove
   if (c.outputInterval > c.endTime) c.outputInterval = c.endTime;
   return c;
 }
+}  // namespace
 
 }  // namespace wcmps

@@ -16,5 +16,8 @@ namespace wcmps {
 inline constexpr double kMaxParticles = 5.0e7;
 
 [[nodiscard]] CaseConfig loadCase(const std::string& file, const std::vector<std::string>& overrides = {});
+// The same from the text of a case file (`name` stands for the file in messages).
+[[nodiscard]] CaseConfig loadCaseText(std::string_view text, const std::string& name,
+                                      const std::vector<std::string>& overrides = {});
 
 }  // namespace wcmps

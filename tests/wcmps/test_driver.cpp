@@ -108,3 +108,32 @@ TEST(Driver, InstabilityStopsWithExitThreeAndKeepsTheLastGoodState) {
   EXPECT_TRUE(fs::exists(out / "last_good_state.vtp"));
   EXPECT_NE(readFile(out / "summary.json").find("\"status\" : \"unstable\""), std::string::npos);
 }
+
+TEST(Driver, UnwritableOutputAndFullDiskAreClearFailures) {
+  // Not a directory (as root, permission bits stop nothing: a path through a file does).
+  const fs::path blocker = scratchDir("unwritable");
+  fs::create_directories(blocker.parent_path());
+  { std::ofstream(blocker.string()) << "a file, not a directory"; }
+  auto r = runDriver("run '" + sourcePath("mpsCases/hydrostatic.toml") + "' --out '" + (blocker / "out").string() + "' --end-time 0.01");
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  EXPECT_NE(r.output.find("output failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((blocker / "out").string()), std::string::npos) << r.output;
+
+  // A full disk, simulated by a 16 KiB file-size limit: the first particle file cannot be written.
+  const fs::path out = scratchDir("disk-full");
+  const std::string command = "bash -c \"ulimit -f 16; exec " + std::string(WCMPS_EXE) + " run '" +
+                              sourcePath("mpsCases/damBreak.toml") + "' --out '" + out.string() + "' --end-time 0.01\" 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  const int status = pclose(pipe);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << output;
+  EXPECT_NE(output.find("output failed"), std::string::npos) << output;
+  // Nothing half-written stays behind: no temporary, no truncated particle file.
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+    EXPECT_NE(e.path().extension(), ".vtp") << e.path() << " (" << fs::file_size(e.path()) << " bytes)";
+  }
+}
