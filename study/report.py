@@ -1,0 +1,378 @@
+"""runs.csv, report.md and the plots of a study (speed against accuracy, convergence)."""
+import csv
+import math
+import os
+import time
+from pathlib import Path
+
+from .common import ROOT, fmt, write_text
+from .comparison import curve_values
+from .scenes import level_order
+
+METHOD_LABEL = {"mps": "WC-MPS", "vof": "interFoam (VOF)"}
+METHOD_STYLE = {"mps": dict(color="tab:blue", marker="o"), "vof": dict(color="tab:red", marker="s")}
+KIND_LABEL = {"surface": "free-surface elevation", "profile": "velocity profile",
+              "bed_pressure": "bed pressure", "gauge": "gauge depth", "front": "front position"}
+KIND_ORDER = ["surface", "profile", "bed_pressure", "gauge", "front"]
+METRICS = ["n", "rmse", "nrmse", "r2", "max_abs_error", "bias"]
+
+
+def primary_curves(curve_info):
+    """The curves a study scores on, in order: the free surface, the normalised crest
+    speed profile (paper Fig. 11), the bed pressure, gauges and fronts."""
+    out = []
+    for curve, info in curve_info.items():
+        k = info.get("kind")
+        if k == "profile" and not curve.endswith("_speed_norm"):
+            continue
+        if k in KIND_ORDER:
+            out.append(curve)
+    return sorted(out, key=lambda c: (KIND_ORDER.index(curve_info[c]["kind"]), c))
+
+
+def curve_label(curve, info):
+    k = info.get("kind")
+    base = KIND_LABEL.get(k, curve)
+    if k == "profile":
+        base = "velocity |u|/max|u|"
+    return f"{base} ({curve})"
+
+
+def yardsticks(rows, curve, info):
+    out = []
+    if any(f"ref.{curve}.rmse" in r for r in rows):
+        out.append(("ref", "against " + (info.get("reference") or "the reference")))
+    if any(f"other.{curve}.rmse" in r for r in rows):
+        out.append(("other", "against the other method's finest run"))
+    if any(f"self.{curve}.rmse" in r for r in rows):
+        out.append(("self", "against the same method one level finer"))
+    return out
+
+
+def observed_order(h, e):
+    """Least-squares slope of log e against log h (None with fewer than 2 usable points)."""
+    pts = [(math.log(a), math.log(b)) for a, b in zip(h, e)
+           if a and b and a > 0 and b > 0 and math.isfinite(a) and math.isfinite(b)]
+    if len(pts) < 2:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    if sxx == 0:
+        return None
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+
+
+def _rmse_diff(a, b):
+    d = [(x - y) ** 2 for x, y in zip(a, b) if math.isfinite(x) and math.isfinite(y)]
+    return (math.sqrt(sum(d) / len(d)), len(d)) if d else (None, 0)
+
+
+def self_convergence(rows, by_run, curve_info):
+    """rows[i]['self.<curve>.rmse']: RMSE between a run's curve and that of the same
+    method one level finer (same points: the lines and the bed offset do not depend on the
+    level). Richardson's observed order from three levels is log2(d_coarse / d_medium)."""
+    for method in ("mps", "vof"):
+        mine = [r for r in rows if r["method"] == method and r["status"] == "ok"
+                and by_run.get(r["run"], {}).get("ref", {}).get("ok")]
+        mine = sorted(mine, key=lambda r: -r["spacing_m"])
+        for curve in primary_curves(curve_info):
+            for a, b in zip(mine, mine[1:]):
+                va = curve_values(by_run[a["run"]]["ref"], curve, method)
+                vb = curve_values(by_run[b["run"]]["ref"], curve, method)
+                if not va or not vb or len(va[0]) != len(vb[0]):
+                    continue
+                if any(abs(x - y) > 1e-9 * (1 + abs(x)) for x, y in zip(va[0], vb[0])
+                       if math.isfinite(x) and math.isfinite(y)):
+                    continue          # transient curves on different time axes
+                d, n = _rmse_diff(va[1], vb[1])
+                if d is not None:
+                    a[f"self.{curve}.rmse"] = d
+                    a[f"self.{curve}.n"] = n
+                    a[f"self.{curve}.finer"] = b["run"]
+
+
+def orders(rows, curve_info):
+    """{(curve, yardstick, method): (order, pairwise orders)}."""
+    out = {}
+    for curve in primary_curves(curve_info):
+        for y, _ in yardsticks(rows, curve, curve_info[curve]):
+            for method in ("mps", "vof"):
+                pts = sorted([(r["spacing_m"], r.get(f"{y}.{curve}.rmse")) for r in rows
+                              if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None],
+                             key=lambda p: -p[0])
+                if len(pts) < 2:
+                    continue
+                pair = [observed_order([p[0], q[0]], [p[1], q[1]]) for p, q in zip(pts, pts[1:])]
+                out[(curve, y, method)] = (observed_order([p[0] for p in pts], [p[1] for p in pts]), pair)
+    return out
+
+
+# --- files ------------------------------------------------------------------------------
+
+def write_csv(path, rows, base_columns):
+    extra = sorted({k for r in rows for k in r} - set(base_columns))
+    cols = base_columns + extra
+    tmp = Path(str(path) + ".tmp")
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in cols})
+    os.replace(tmp, path)
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for k, v in list(r.items()):
+            if v == "":
+                r[k] = None
+                continue
+            try:
+                r[k] = float(v) if k not in ("steps", "size", "threads") else int(float(v))
+            except (TypeError, ValueError):
+                pass
+    return rows
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _panels(rows, curve_info):
+    out = []
+    for curve in primary_curves(curve_info):
+        for y, label in yardsticks(rows, curve, curve_info[curve]):
+            if y != "self":
+                out.append((curve, y, label))
+    return out
+
+
+def plot_speed_accuracy(path, scene_name, rows, curve_info, note=""):
+    """Error against wall seconds, one line per method, log axes, points labelled by level."""
+    panels = _panels(rows, curve_info)
+    if not panels:
+        return None
+    plt = _plt()
+    n = len(panels)
+    cols = min(n, 3)
+    nrows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.9 * nrows), squeeze=False)
+    for ax, (curve, y, label) in zip(axes.flat, panels):
+        info = curve_info[curve]
+        for method in ("mps", "vof"):
+            pts = sorted([(r["wall_s"], r[f"{y}.{curve}.rmse"], r["level"]) for r in rows
+                          if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None
+                          and r.get("wall_s")], key=lambda p: p[0])
+            if not pts:
+                continue
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], label=METHOD_LABEL[method],
+                    **METHOD_STYLE[method])
+            for p in pts:
+                ax.annotate(p[2], (p[0], p[1]), textcoords="offset points", xytext=(4, 4),
+                            fontsize=8, color=METHOD_STYLE[method]["color"])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of the run [s]")
+        ax.set_ylabel(f"RMSE [{info.get('unit') or ''}]")
+        ax.set_title(f"{curve_label(curve, info)}\n{label}", fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    fig.suptitle(f"{scene_name}: speed against accuracy (lower left is better){note}", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def plot_convergence(path, scene_name, rows, curve_info, ords):
+    curves = [c for c in primary_curves(curve_info) if yardsticks(rows, c, curve_info[c])]
+    if not curves:
+        return None
+    plt = _plt()
+    n = len(curves)
+    cols = min(n, 3)
+    nrows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.8 * cols, 4.0 * nrows), squeeze=False)
+    styles = {"ref": "-", "other": "--", "self": ":"}
+    ylab = {"ref": "ref", "other": "other's finest", "self": "next finer"}
+    for ax, curve in zip(axes.flat, curves):
+        info = curve_info[curve]
+        for y, _ in yardsticks(rows, curve, info):
+            for method in ("mps", "vof"):
+                pts = sorted([(r["spacing_m"], r[f"{y}.{curve}.rmse"]) for r in rows
+                              if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None],
+                             key=lambda p: p[0])
+                if not pts:
+                    continue
+                o = observed_order([p[0] for p in pts], [p[1] for p in pts])
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], linestyle=styles[y],
+                        label=f"{method.upper()} vs {ylab[y]}" + (f", p = {o:.2f}" if o is not None else ""),
+                        **METHOD_STYLE[method])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("Δl (MPS) or cell size h (VOF) [m]")
+        ax.set_ylabel(f"RMSE [{info.get('unit') or ''}]")
+        ax.set_title(curve_label(curve, info), fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    fig.suptitle(f"{scene_name}: convergence (p = observed order, slope of log RMSE on log Δ)",
+                 fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _rel(p):
+    if p is None:
+        return "-"
+    try:
+        return os.path.relpath(p, ROOT)
+    except ValueError:
+        return str(p)
+
+
+def _table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def cost_table(rows):
+    body = []
+    for r in rows:
+        body.append([METHOD_LABEL[r["method"]], r["level"], fmt(r["spacing_m"]),
+                     f"{r.get('size') or ''} {r.get('size_kind') or ''}".strip(), r.get("steps") or "",
+                     fmt(r.get("sim_time_s")), fmt(r.get("wall_s")), fmt(r.get("solver_wall_s")),
+                     fmt(r.get("cpu_s")), fmt(r.get("max_rss_mb")), fmt(r.get("tree_rss_mb")),
+                     r.get("threads") or "", r["status"] + (" (reused)" if r.get("reused") else "")])
+    return _table(["method", "level", "Δl or h [m]", "particles / cells", "steps", "sim. time [s]",
+                   "wall [s]", "solver wall [s]", "CPU [s]", "max RSS [MB]", "group RSS [MB]",
+                   "threads/ranks", "status"], body)
+
+
+def write_all(out, scene, rows, curve_info, meta, by_run):
+    out = Path(out)
+    from .study import BASE_COLUMNS
+    write_csv(out / "runs.csv", rows, BASE_COLUMNS)
+    ords = orders(rows, curve_info)
+    ok_rows = [r for r in rows if r["status"] == "ok"]
+    sa = plot_speed_accuracy(out / "speed_vs_accuracy.png", scene.name, ok_rows, curve_info)
+    cv = plot_convergence(out / "convergence.png", scene.name, ok_rows, curve_info, ords)
+    md = [f"# Paired study: {scene.name}", "",
+          f"Written {time.strftime('%Y-%m-%d %H:%M')} by `{meta.get('command') or 'scripts/study'}`. "
+          f"Machine: {meta.get('cpu_count')} cores, load average at the end "
+          f"{', '.join(f'{x:.1f}' for x in meta.get('load_average', ()))} "
+          "(wall seconds depend on what else runs; CPU seconds less so).", "",
+          f"- MPS case `{_rel(scene.mps_case)}`, foam case `{_rel(scene.foam_case)}`, lines "
+          f"`{_rel(scene.lines)}`; "
+          f"Δl(medium) = {scene.spacing} m. Levels: Δl and h halve from level to level "
+          "(coarse = 2 Δl, fine = Δl/2; the foam meshes: coarse h = 2 Δl, medium h = Δl, fine h = Δl/2).",
+          f"- Averaging window (the case's [averaging]): {scene.window[0]}–{scene.window[1]} s; "
+          "each run is compared over that part of it that it reached.",
+          f"- Bed pressure sampled {scene.bed_offset_m:g} m into the water along the bed normal "
+          "at every level.",
+          f"- Executables: `{meta.get('wcmps')}`, `{meta.get('compare')}`.",
+          f"- This invocation: runs {meta.get('runs_wall_s', 0):.0f} s wall (jobs {meta.get('jobs')}, "
+          f"{meta.get('np')} threads/ranks per run); study total {meta.get('total_wall_s', 0):.0f} s.",
+          "", "## Cost", "", cost_table(rows), "",
+          "Wall: the whole command (VOF: mesh, setFields, interFoam, reconstruct); solver wall: "
+          "the solver's own seconds. max RSS: the largest single process (wait4); group RSS: the "
+          "peak of all the run's processes together (all MPI ranks), sampled every 0.2 s.", ""]
+    failed = [r for r in rows if r["status"] != "ok"]
+    if failed:
+        md += ["Runs that did not finish: " + "; ".join(f"`{r['run']}`: {r['status']} — {r['reason']}"
+                                                      for r in failed), ""]
+    if sa:
+        md += ["## Speed against accuracy", "", f"![speed vs accuracy]({sa.name})", "",
+               "Each point is one run: its wall seconds against its RMSE on the curve named "
+               "above the panel. A point further down is more accurate, further left is "
+               "cheaper; the labels are the resolution levels. Compare the two lines at the "
+               "same height (cost of a given accuracy) or at the same abscissa (accuracy for a "
+               "given cost). 'Against the other method's finest run' measures agreement, not "
+               "truth.", ""]
+    if cv:
+        md += ["## Convergence", "", f"![convergence]({cv.name})", ""]
+        if ords:
+            body = []
+            for (curve, y, method), (o, pair) in sorted(ords.items()):
+                body.append([curve, {"ref": "reference", "other": "other's finest",
+                                     "self": "one level finer"}[y], method.upper(),
+                             fmt(o), ", ".join(fmt(p) for p in pair)])
+            md += [_table(["curve", "against", "method", "observed order (fit)",
+                           "between successive levels"], body), "",
+                   "Self-convergence ('one level finer') with three levels: the order between "
+                   "successive differences is Richardson's observed order, log2(d₁/d₂). An order "
+                   "near 0 against a reference means the error is dominated by something "
+                   "resolution does not remove (a stand-in reference, a modelling difference).", ""]
+    md += ["## Errors, metric by metric", ""]
+    for curve in primary_curves(curve_info):
+        info = curve_info[curve]
+        for y, label in yardsticks(rows, curve, info):
+            sel = [r for r in rows if r.get(f"{y}.{curve}.rmse") is not None]
+            if not sel:
+                continue
+            body = []
+            for r in sel:
+                body.append([METHOD_LABEL[r["method"]], r["level"], fmt(r["spacing_m"]),
+                             fmt(r.get("wall_s"))] +
+                            [fmt(r.get(f"{y}.{curve}.{m}")) for m in METRICS if y != "self" or m in ("n", "rmse")])
+            head = ["method", "level", "Δl or h [m]", "wall [s]"] + \
+                   [m for m in METRICS if y != "self" or m in ("n", "rmse")]
+            md += [f"### {curve_label(curve, info)}, {label} [{info.get('unit') or ''}]", "",
+                   _table(head, body), ""]
+    hyd = sorted({k for r in rows for k in r if k.startswith("hyd.")})
+    if hyd:
+        body = [[METHOD_LABEL[r["method"]], r["level"]] + [fmt(r.get(k), 4) for k in hyd] for r in rows
+                if any(r.get(k) is not None for k in hyd)]
+        md += ["## Hydraulic checks (SPEC §5)", "", _table(["method", "level"] + [k[4:] for k in hyd], body), ""]
+        for e in scene.expectations():
+            if "target" in e:
+                md.append(f"- {e['name']}: {e['what']}; target {e['target'][0]:g}"
+                          + (f"–{e['target'][1]:g}" if e['target'][1] != e['target'][0] else "")
+                          + f" ({e['source']}).")
+            else:
+                md.append(f"- {e['name']}: {e['what']}; no target value at this head.")
+            if "critical_depth" in e:
+                md.append(f"  Critical depth over the crest (q²/g)^(1/3) = {e['critical_depth']:.4f} m.")
+        md.append("")
+    refs = {c: i.get("reference") for c, i in curve_info.items() if i.get("reference")}
+    md += ["## References", ""]
+    if refs:
+        md += [f"- `{c}`: {r}" for c, r in sorted(refs.items())]
+    md += ["- Curves without a reference are scored only method against method.",
+           "- See the SPEC §5 notes: the curved bed is a stand-in hump with the paper's "
+           "dimensions; the paper's own measurements are not available here.", ""]
+    pics = []
+    for rname, c in sorted(by_run.items()):
+        o = c.get("other")
+        if o and o.get("ok") and rname.startswith("mps_"):
+            pdir = Path(o["out"]) / "plots"
+            for curve in primary_curves(curve_info):
+                p = pdir / f"{curve}_profile.png"
+                if p.is_file():
+                    pics.append((rname, os.path.relpath(p, out)))
+    if pics:
+        finest_mps = meta.get("finest", {}).get("mps")
+        sel = [p for p in pics if p[0] == finest_mps] or pics
+        md += ["## Profiles of the finest MPS run against the finest VOF run", ""]
+        md += [f"![{Path(p).stem}]({p})" for _, p in sel] + [""]
+    md += ["## Files", "", "- `runs.csv`: one row per run, cost and every metric "
+           "(`ref.<curve>.<metric>`: against the lines' reference; `other.<curve>.<metric>`: "
+           "against the other method's finest run, bias = this run − the other; "
+           "`self.<curve>.rmse`: against the same method one level finer; `hyd.*`: SPEC §5 checks; "
+           "`run.*`: the solver's own numbers).",
+           "- `runs/<run>/run.json`: inputs, their hash, cost; `runs/<run>/log.txt`, `command.txt`.",
+           "- `compare/<run>_ref/`, `compare/<run>_vs_<other>/`: mpsvof-compare output "
+           "(metrics.json, lines/*.csv, plots/).", ""]
+    write_text(out / "report.md", "\n".join(md))

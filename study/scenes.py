@@ -1,0 +1,178 @@
+"""Scenes of a paired study: the MPS case, the foam case, the lines file and what the
+hydraulics say the answer should be (SPEC §5).
+
+A scene `S` has mpsCases/S.toml, foamCases/S/Allrun and compare/lines/S.toml. Levels:
+Δl (MPS) and the cell size h (VOF) halve from level to level; `medium` is the case file's
+spacing (the foam cases' medium mesh has h = Δl, coarse 2 Δl, fine Δl/2).
+"""
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .common import ROOT
+
+# Spacing / cell size relative to the case file's (medium) spacing.
+LEVELS = {"xcoarse": 4.0, "coarse": 2.0, "medium": 1.0, "fine": 0.5, "xfine": 0.25}
+FOAM_LEVELS = ("coarse", "medium", "fine")   # what foamCases/<scene>/Allrun -mesh accepts
+G = 9.81
+
+# Ogee head-discharge: q = C H^1.5 with C = 2.18-2.22 m^0.5/s at H/H_d = 1 (SPEC §5).
+WES_C_DESIGN = (2.18, 2.22)
+# Curved bed: the paper's measured upstream depths (SPEC §5, Sivakumaran et al. 1983).
+CURVED_BED_DEPTH = {"q1115": 0.447, "q0375": 0.378}
+
+
+def level_order(levels):
+    """Levels sorted coarse to fine."""
+    return sorted(levels, key=lambda l: -LEVELS[l])
+
+
+@dataclass
+class Scene:
+    name: str
+    mps_case: Path
+    foam_case: Path | None
+    lines: Path | None
+    spacing: float                  # the case file's Δl (medium) [m]
+    end_time: float
+    window: tuple                   # [averaging] start, end [s]
+    discharge: float | None         # q [m²/s] of the inlet, if any
+    bed: dict = field(default_factory=dict)
+    gauges: dict = field(default_factory=dict)
+    probes: dict = field(default_factory=dict)
+    inlet: dict = field(default_factory=dict)
+    output_interval: float = None   # [time] output_interval [s]
+
+    @property
+    def family(self):
+        return re.sub(r"_.*", "", self.name)
+
+    def spacing_at(self, level):
+        return self.spacing * LEVELS[level]
+
+    def has_foam(self):
+        return self.foam_case is not None and (self.foam_case / "Allrun").is_file()
+
+    @property
+    def bed_offset_m(self):
+        """Distance into the water at which the bed pressure is sampled, the same for
+        every run of the scene so that every level is scored at the same points: 0.75 of the
+        coarse mesh's cell size (2 Δl). On the staircase (cartesian) VOF mesh a point at
+        more than 0.71 h along the bed normal always lies in a fluid cell."""
+        return 0.75 * self.spacing_at("coarse")
+
+    def window_for(self, end_time=None):
+        """The averaging window of a run that ends at end_time: [averaging] clipped to it.
+        A run ended before the window starts is averaged over its last third (flagged by
+        the third element, False = not the case's quasi-steady window)."""
+        t1 = self.end_time if end_time is None else min(end_time, self.end_time)
+        a, b = self.window
+        if t1 <= a + 1e-12:
+            a, b = t1 * 2.0 / 3.0, t1
+            steady = False
+        else:
+            b, steady = min(b, t1), True
+        if b >= t1 - 1e-12:
+            # the last output is written at the first step past the end time
+            b = t1 + max(0.01 * (b - a), 2e-3)
+        return (a, b, steady)
+
+    def output_interval_for(self, end_time=None):
+        """The case's output interval, or a shorter one when that would leave fewer than
+        three outputs in the window of a run ending at end_time (short test runs)."""
+        a, b, _ = self.window_for(end_time)
+        b = min(b, self.end_time if end_time is None else end_time)
+        iv = self.output_interval or self.end_time / 20.0
+        if (b - a) / iv < 3.0:
+            return (b - a) / 3.0
+        return None
+
+    # --- what the hydraulics say -------------------------------------------------------
+    def head_ratio(self):
+        m = re.search(r"_H(\d{3})$", self.name)
+        return int(m.group(1)) / 100.0 if m else None
+
+    def expectations(self):
+        """Scalar targets (SPEC §5) with how they are read from a run: a list of dicts."""
+        out = []
+        q = self.discharge
+        if self.bed.get("type") == "wes_ogee" and q:
+            hd = self.bed["design_head"]
+            x_head = self.gauges.get("head", -2.5 * hd)
+            ratio = self.head_ratio()
+            item = {"name": "discharge_coefficient", "what": "C = q / H_e^1.5, energy head "
+                    f"H_e at the upstream gauge x = {x_head:g} m", "x": x_head,
+                    "half_width": 0.25 * hd, "weir_height": self.bed["weir_height"]}
+            if ratio is not None and abs(ratio - 1.0) < 1e-9:
+                item["target"] = WES_C_DESIGN
+                item["source"] = "WES crest at H/H_d = 1, q = C H^1.5, C = 2.18-2.22 (USACE/USBR)"
+            out.append(item)
+        if self.bed.get("type") == "hump" and q:
+            m = re.search(r"_(q\d{4})", self.name)
+            depth = CURVED_BED_DEPTH.get(m.group(1)) if m else None
+            yc = (q * q / G) ** (1.0 / 3.0)
+            item = {"name": "upstream_depth", "what": "mean depth over x in [-1.9, -1.5] m",
+                    "x_range": (-1.9, -1.5), "critical_depth": yc}
+            if depth is not None:
+                item["target"] = (depth, depth)
+                item["source"] = (f"the paper's measured upstream depth {depth} m "
+                                  "(Sivakumaran et al. 1983), on the project's stand-in hump")
+            out.append(item)
+        return out
+
+
+def load_scene(name, mps_dir=None, foam_dir=None, lines_dir=None):
+    """The scene `name` from mpsCases/, foamCases/ and compare/lines/ (or the given folders)."""
+    mps_dir = Path(mps_dir or ROOT / "mpsCases")
+    foam_dir = Path(foam_dir or ROOT / "foamCases")
+    lines_dir = Path(lines_dir or ROOT / "compare" / "lines")
+    mps_case = mps_dir / f"{name}.toml"
+    if not mps_case.is_file():
+        raise FileNotFoundError(f"no MPS case {mps_case}")
+    with open(mps_case, "rb") as f:
+        case = tomllib.load(f)
+    end_time = float(case["time"]["end_time"])
+    avg = case.get("averaging")
+    if avg is not None:
+        window = (float(avg.get("start", 0.0)), float(avg.get("end", end_time)))
+    elif case.get("inlet", {}).get("type", "none") != "none":
+        window = (0.75 * end_time, end_time)     # open channel: its last quarter
+    else:
+        window = (0.0, end_time)                 # transient scene: all of it
+    inlet = case.get("inlet", {})
+    q = inlet.get("discharge")
+    if q is None and inlet.get("type", "none") != "none" and "velocity" in inlet:
+        q = inlet["velocity"] * inlet["depth"]
+    foam = foam_dir / name
+    lines = lines_dir / f"{name}.toml"
+    return Scene(name=name, mps_case=mps_case,
+                 foam_case=foam if (foam / "Allrun").is_file() else None,
+                 lines=lines if lines.is_file() else None,
+                 spacing=float(case["particles"]["spacing"]), end_time=end_time,
+                 window=window, discharge=q, bed=case.get("bed", {}),
+                 gauges={g["name"]: g["x"] for g in case.get("gauges", [])},
+                 probes={p["name"]: tuple(p["position"]) for p in case.get("probes", [])},
+                 inlet=inlet, output_interval=case["time"].get("output_interval"))
+
+
+def paired_scenes():
+    """Scenes with an MPS case, a foam case and a lines file."""
+    out = []
+    for p in sorted((ROOT / "mpsCases").glob("*.toml")):
+        if (ROOT / "foamCases" / p.stem / "Allrun").is_file() and \
+                (ROOT / "compare" / "lines" / f"{p.stem}.toml").is_file():
+            out.append(p.stem)
+    return out
+
+
+def energy_head(eta, q, weir_height):
+    """H_e = h + V²/2g above the crest, h = eta (surface above the apex), V = q/(h + H_p)."""
+    v = q / (eta + weir_height)
+    return eta + v * v / (2 * G)
+
+
+def discharge_coefficient(eta, q, weir_height):
+    he = energy_head(eta, q, weir_height)
+    return q / he ** 1.5 if he > 0 else math.nan

@@ -1,0 +1,29 @@
+# The paired-study layer (study/, scripts/study, scripts/stability, scripts/claims): the
+# runner, its cache, the comparison wrapper, the classification and the report, on tiny runs
+# (a few steps each) of the real scenes. Python unittest under the Debian interpreter
+# (/usr/bin/python3 has numpy and matplotlib). The VOF tests report "skipped" without
+# OpenFOAM (interFoam); the full studies are commands, not tests.
+find_program(STUDY_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT STUDY_PYTHON)
+  message(STATUS "tests/study: no /usr/bin/python3, the study tests are not added")
+  return()
+endif()
+if(NOT TARGET mpsvof-compare)
+  message(STATUS "tests/study: the comparison tool is not built, the study tests are not added")
+  return()
+endif()
+
+set(STUDY_ENV
+  "PYTHONPATH=${PROJECT_SOURCE_DIR}"
+  "WCMPS_EXE=$<TARGET_FILE:wcmps_app>"
+  "MPSVOF_COMPARE=$<TARGET_FILE:mpsvof-compare>"
+  "STUDY_NICE=0"
+  "PYTHONDONTWRITEBYTECODE=1")
+
+foreach(t units runner vof study)
+  add_test(NAME study_${t}
+    COMMAND ${STUDY_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}
+            -t ${CMAKE_CURRENT_SOURCE_DIR} -p test_${t}.py -v)
+  set_tests_properties(study_${t} PROPERTIES ENVIRONMENT "${STUDY_ENV}" LABELS study
+                       TIMEOUT 600)
+endforeach()

@@ -1,0 +1,260 @@
+"""Pure logic of the study layer: levels and windows, hashing rules, lines-file copies,
+log parsing, the classification, the observed order, the report files, and the
+measurement of a child process."""
+import math
+import sys
+import time
+import tomllib
+import unittest
+from pathlib import Path
+
+from helpers import SCENE, TempDir
+from study import report
+from study.common import ROOT, read_json
+from study.comparison import flatten, lines_copy, referenced_files
+from study.runner import (_foam_generated, apply_foam_sets, copy_foam_case, measure,
+                          parse_interfoam_log)
+from study.scenes import LEVELS, discharge_coefficient, load_scene
+from study.stability import classify, fixed_inlet_case, short_reason, spec_for, defaults
+
+
+class Scenes(unittest.TestCase):
+    def test_levels_halve(self):
+        s = load_scene(SCENE)
+        self.assertAlmostEqual(s.spacing, 0.005)
+        self.assertAlmostEqual(s.spacing_at("coarse"), 0.01)
+        self.assertAlmostEqual(s.spacing_at("fine"), 0.0025)
+        names = sorted(LEVELS, key=lambda l: -LEVELS[l])
+        for a, b in zip(names, names[1:]):
+            self.assertAlmostEqual(LEVELS[a] / LEVELS[b], 2.0)
+
+    def test_window(self):
+        s = load_scene(SCENE)             # [averaging] 2..3 s, end_time 3 s
+        a, b, steady = s.window_for(None)
+        self.assertEqual((a, steady), (2.0, True))
+        self.assertGreater(b, 3.0)        # the last output lands one step past the end
+        self.assertLess(b, 3.05)
+        a, b, steady = s.window_for(2.5)
+        self.assertEqual(a, 2.0)
+        self.assertTrue(2.5 < b < 2.52)
+        a, b, steady = s.window_for(0.3)  # before the window: the last third, flagged
+        self.assertFalse(steady)
+        self.assertAlmostEqual(a, 0.2)
+        self.assertIsNone(s.output_interval_for(None))
+        self.assertAlmostEqual(s.output_interval_for(0.3), (0.3 - 0.2) / 3, places=6)
+
+    def test_expectations(self):
+        s = load_scene(SCENE)
+        e = {x["name"]: x for x in s.expectations()}
+        self.assertEqual(e["discharge_coefficient"]["target"], (2.18, 2.22))
+        # H = 0.05 above the crest, H_p = 0.075, q = 0.031: C from the energy head
+        c = discharge_coefficient(0.05, 0.031, 0.075)
+        he = 0.05 + (0.031 / 0.125) ** 2 / (2 * 9.81)
+        self.assertAlmostEqual(c, 0.031 / he ** 1.5)
+        cb = load_scene("curvedBed_q1115")
+        e = {x["name"]: x for x in cb.expectations()}
+        self.assertEqual(e["upstream_depth"]["target"], (0.447, 0.447))
+        self.assertAlmostEqual(e["upstream_depth"]["critical_depth"], (0.1115 ** 2 / 9.81) ** (1 / 3))
+        self.assertEqual(load_scene("ogee45_H133").expectations()[0].get("target"), None)
+
+    def test_bed_offset_is_fixed_per_scene(self):
+        s = load_scene(SCENE)
+        self.assertAlmostEqual(s.bed_offset_m, 0.0075)
+
+
+class LinesFiles(TempDir, unittest.TestCase):
+    def test_every_paired_scene_has_lines_and_references(self):
+        for p in sorted((ROOT / "compare" / "lines").glob("*.toml")):
+            with open(p, "rb") as f:
+                tomllib.load(f)
+            for ref in referenced_files(p):
+                self.assertTrue(ref.is_file(), f"{p}: {ref} missing")
+
+    def test_copy_sets_offset_and_absolute_paths(self):
+        s = load_scene(SCENE)
+        out = lines_copy(s.lines, 0.0025, 0.0075, self.tmp / "l.toml")
+        with open(out, "rb") as f:
+            d = tomllib.load(f)
+        self.assertAlmostEqual(d["bed_pressure"][0]["offset"], 3.0)
+        self.assertTrue(Path(d["bed_pressure"][0]["csv"]).is_absolute())
+        self.assertTrue(Path(d["bed_pressure"][0]["csv"]).is_file())
+        self.assertTrue(Path(d["surface"][0]["reference"][0]["file"]).is_file())
+
+    def test_bed_curves_are_the_geometry_modules(self):
+        # compare/lines/beds/*.csv: x,y from `wcmps geometry --csv`, x increasing on average
+        for name in ("ogee45", "ogee60", "hump"):
+            rows = (ROOT / "compare" / "lines" / "beds" / f"{name}.csv").read_text().split()
+            self.assertEqual(rows[0], "x,y")
+            xs = [float(r.split(",")[0]) for r in rows[1:]]
+            self.assertLess(xs[0], xs[-1])
+
+    def test_flatten(self):
+        m = {"results": [{"line": "nappe", "quantity": "elevation", "kind": "surface", "unit": "m",
+                          "csv": "lines/nappe_elevation.csv",
+                          "metrics": {"mps_vs_reference": {"rmse": 0.01, "n": 3}}}]}
+        f = flatten(m)
+        self.assertEqual(f["nappe_elevation"]["mps_vs_reference"]["rmse"], 0.01)
+        self.assertEqual(f["nappe_elevation"]["_kind"], "surface")
+
+
+class Foam(TempDir, unittest.TestCase):
+    def test_generated_files_are_not_inputs(self):
+        for rel in ("0/U", "0.075/alpha.water", "log.interFoam", "postProcessing/x",
+                    "processor0/0/U", "constant/polyMesh/points", "system/controlDict.run",
+                    "system/blockMeshDict.cartesian.run"):
+            self.assertTrue(_foam_generated(rel), rel)
+        for rel in ("0.orig/U", "system/controlDict", "constant/g", "Allrun",
+                    "system/blockMeshDict.coarse"):
+            self.assertFalse(_foam_generated(rel), rel)
+
+    def test_overrides_go_into_the_copy_only(self):
+        src = ROOT / "foamCases" / SCENE
+        if not (src / "Allrun").is_file():
+            self.skipTest("no foam case")
+        dst = self.tmp / "case"
+        copy_foam_case(src, dst)
+        apply_foam_sets(dst, {"nAlphaSubCycles": 3, "maxAlphaCo": 2.0})
+        self.assertIn("nAlphaSubCycles 3;", (dst / "system" / "fvSolution").read_text())
+        self.assertNotIn("nAlphaSubCycles 3;", (src / "system" / "fvSolution").read_text())
+        cd = (dst / "system" / "controlDict").read_text()
+        self.assertGreater(cd.rindex("maxAlphaCo      2.0;"), cd.index('#sinclude       "controlDict.run"'))
+
+    def test_log_parsing(self):
+        log = self.tmp / "log.interFoam"
+        log.write_text("Courant Number mean: 0.01 max: 0.4\nInterface Courant Number mean: 0 max: 0.3\n"
+                       "deltaT = 0.001\nTime = 0.001\n\nsmoothSolver:  Solving for alpha.water\n"
+                       "Courant Number mean: 0.02 max: 0.45\ndeltaT = 0.0012\nTime = 0.0022\n"
+                       "DICPCG:  Solving for p_rgh, Initial residual = nan, Final residual = nan\n"
+                       "--> FOAM FATAL ERROR: \nMaximum number of iterations exceeded\n\n"
+                       "    From function foo\n")
+        info = parse_interfoam_log(log)
+        self.assertEqual(info["steps"], 2)
+        self.assertAlmostEqual(info["last_time"], 0.0022)
+        self.assertAlmostEqual(info["max_courant"], 0.45)
+        self.assertAlmostEqual(info["max_alpha_courant"], 0.3)
+        self.assertTrue(info["nan"])
+        self.assertIn("Maximum number of iterations", info["fatal"])
+
+
+class Classification(unittest.TestCase):
+    def setUp(self):
+        self.scene = load_scene(SCENE)       # q = 0.031
+
+    def rec(self, method="mps", ok=True, **details):
+        return {"method": method, "ok": ok, "status": "ok" if ok else "unstable",
+                "reason": "" if ok else "speed 20 m/s exceeds the speed of sound c0 = 15.7 m/s",
+                "spacing_m": 0.01, "details": details}
+
+    def test_failed(self):
+        cls, why = classify(self.rec(ok=False), self.scene)
+        self.assertEqual(cls, "failed")
+        self.assertIn("speed of sound", why)
+        self.assertEqual(short_reason(cls, why), "u>c0")
+        cls, why = classify({"method": "vof", "ok": False, "status": "timeout",
+                             "reason": "stopped after 900 s wall"}, self.scene)
+        self.assertEqual((cls, short_reason(cls, why)), ("failed", "time"))
+
+    def test_inaccurate(self):
+        cls, why = classify(self.rec(q_out=0.0031, final_density_error=0.01), self.scene)
+        self.assertEqual(cls, "inaccurate")
+        self.assertIn("10 % of q", why)
+        cls, why = classify(self.rec(q_out=0.031, final_density_error=0.2), self.scene)
+        self.assertEqual((cls, short_reason(cls, why)), ("inaccurate", "ρ"))
+        cls, why = classify(self.rec(q_out=0.031, final_density_error=0.01), self.scene,
+                            surface_dev=0.02)
+        self.assertEqual((cls, short_reason(cls, why)), ("inaccurate", "η"))
+        cls, why = classify(self.rec("vof", discharge_out=0.031, water_balance_error=0.01), self.scene)
+        self.assertEqual((cls, short_reason(cls, why)), ("inaccurate", "V"))
+
+    def test_stable(self):
+        cls, why = classify(self.rec(q_out=0.030, final_density_error=0.03), self.scene,
+                            surface_dev=0.005)
+        self.assertEqual((cls, why), ("stable", ""))
+        self.assertEqual(classify(None, self.scene)[0], None)
+
+    def test_default_points_are_one_run(self):
+        d = defaults(self.scene)
+        a = spec_for(self.scene, "mps", {"C": 0.2, "ratio": 10.0, "level": "coarse"}, d["mps"], None, 1, None)
+        b = spec_for(self.scene, "mps", {"beta": 0.97, "level": "coarse"}, d["mps"], None, 1, None)
+        self.assertEqual(a.name, "mps_coarse")
+        self.assertEqual(a.name, b.name)
+        self.assertEqual(a.sets, b.sets)
+        c = spec_for(self.scene, "mps", {"C": 0.5, "ratio": 3, "level": "coarse"}, d["mps"], None, 1, None)
+        self.assertEqual(c.name, "mps_coarse_C0.5_ratio3")
+        self.assertEqual(c.sets, {"time.courant": "0.5", "eos.ratio": "3.0"})
+        v = spec_for(self.scene, "vof", {"maxCo": 2, "nAlpha": 4, "level": "coarse"}, d["vof"], None, 1, None)
+        self.assertEqual(v.sets, {"maxCo": "2.0", "nAlphaSubCycles": "4"})
+
+    def test_fixed_inlet_case(self):
+        text = fixed_inlet_case(self.scene)
+        case = tomllib.loads(text)
+        inlet = case["inlet"]
+        self.assertEqual(inlet["type"], "fixed")
+        self.assertEqual(inlet["mode"], "depth")
+        self.assertNotIn("discharge", inlet)
+        self.assertAlmostEqual(inlet["velocity"] * inlet["depth"], 0.031)
+        self.assertEqual(case["outlet"], tomllib.loads(self.scene.mps_case.read_text())["outlet"])
+
+
+class Report(TempDir, unittest.TestCase):
+    def test_observed_order(self):
+        self.assertAlmostEqual(report.observed_order([0.04, 0.02, 0.01], [16, 4, 1]), 2.0)
+        self.assertAlmostEqual(report.observed_order([0.02, 0.01], [3, 3]), 0.0)
+        self.assertIsNone(report.observed_order([0.02], [1]))
+        self.assertIsNone(report.observed_order([0.02, 0.01], [0, 0]))
+
+    def test_files(self):
+        scene = load_scene(SCENE)
+        rows = []
+        for m, walls in (("mps", (2, 15, 120)), ("vof", (3, 20, 200))):
+            for lvl, h, w in zip(("coarse", "medium", "fine"), (0.01, 0.005, 0.0025), walls):
+                rows.append({"scene": SCENE, "method": m, "level": lvl, "run": f"{m}_{lvl}",
+                             "spacing_m": h, "wall_s": w, "status": "ok", "size": 100, "size_kind": "x",
+                             "ref.nappe_elevation.rmse": 40 * h * h if m == "mps" else 2 * h,
+                             "other.bed_p.rmse": 1000 * h, "self.nappe_elevation.rmse": h})
+        info = {"nappe_elevation": {"kind": "surface", "unit": "m", "reference": "USACE"},
+                "bed_p": {"kind": "bed_pressure", "unit": "Pa"},
+                "crest_u": {"kind": "profile", "unit": "m/s"}}
+        meta = {"command": "test", "cpu_count": 2, "load_average": (1, 1, 1), "total_wall_s": 1}
+        report.write_all(self.tmp, scene, rows, info, meta, {})
+        for f in ("runs.csv", "report.md", "speed_vs_accuracy.png", "convergence.png"):
+            self.assertTrue((self.tmp / f).is_file(), f)
+        back = report.read_csv(self.tmp / "runs.csv")
+        self.assertEqual(len(back), 6)
+        self.assertAlmostEqual(back[0]["ref.nappe_elevation.rmse"], 0.004)
+        ords = report.orders(rows, info)
+        self.assertAlmostEqual(ords[("nappe_elevation", "ref", "mps")][0], 2.0)
+        self.assertAlmostEqual(ords[("nappe_elevation", "ref", "vof")][0], 1.0)
+        md = (self.tmp / "report.md").read_text()
+        self.assertIn("![speed vs accuracy](speed_vs_accuracy.png)", md)
+        self.assertIn("| WC-MPS | fine |", md)
+        self.assertNotIn("crest_u", report.primary_curves(info))
+
+
+class Measure(TempDir, unittest.TestCase):
+    def test_exit_code_and_cost(self):
+        m = measure([sys.executable, "-c", "import sys; sys.exit(3)"], self.tmp, self.tmp / "log")
+        self.assertEqual(m["rc"], 3)
+        self.assertFalse(m["timed_out"])
+        m = measure([sys.executable, "-c",
+                     "b = bytearray(80 * 2**20)\nimport time; t = time.process_time()\n"
+                     "while time.process_time() - t < 0.3: pass\ntime.sleep(0.5)"],
+                    self.tmp, self.tmp / "log")
+        self.assertEqual(m["rc"], 0)
+        self.assertGreater(m["max_rss_mb"], 80)
+        self.assertGreater(m["tree_rss_mb"], 80)
+        self.assertGreater(m["cpu_s"], 0.25)
+        self.assertGreater(m["wall_s"], 0.75)
+
+    def test_signal_and_timeout(self):
+        m = measure([sys.executable, "-c", "import os, signal; os.kill(os.getpid(), signal.SIGABRT)"],
+                    self.tmp, self.tmp / "log")
+        self.assertEqual(m["rc"], -6)
+        t0 = time.monotonic()
+        m = measure(["sh", "-c", "sleep 30 & sleep 30"], self.tmp, self.tmp / "log", timeout_s=0.5)
+        self.assertTrue(m["timed_out"])
+        self.assertLess(time.monotonic() - t0, 10)
+
+
+if __name__ == "__main__":
+    unittest.main()
