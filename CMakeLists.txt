@@ -17,6 +17,7 @@ option(WCMPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(WCMPS_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 if(WCMPS_FUZZ)
   set(WCMPS_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the library the target calls
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
