@@ -93,7 +93,17 @@ class RunSpec:
             raise ValueError(f"the foam cases have meshes {', '.join(FOAM_LEVELS)}, not {self.level!r}")
         if self.method == "vof" and not self.scene.has_foam():
             raise ValueError(f"scene {self.scene.name} has no foam case")
-        self.name = self.name or f"{self.method}_{self.level}"
+        self.name = self.name or f"{self.method}_{self.level}" + self.name_suffix()
+
+    def name_suffix(self):
+        """_T<end> for a run shortened or lengthened from the case's end time, _np<N> for
+        more than one thread/rank: runs that differ in those never share a folder."""
+        out = ""
+        if self.end_time is not None and abs(self.end_time - self.scene.end_time) > 1e-12:
+            out += f"_T{self.end_time:g}"
+        if self.threads != 1:
+            out += f"_np{self.threads}"
+        return out
 
     @property
     def spacing(self):
@@ -110,9 +120,11 @@ class RunSpec:
         return sets
 
     def inputs(self, ctx):
+        # timeout_s is not an input: a run that finished is valid whatever the limit was
+        # (cached() redoes a run that was stopped by a shorter limit than the one asked now)
         common = {"format": FORMAT, "method": self.method, "level": self.level,
                   "spacing": self.spacing, "end_time": self.end_time, "threads": self.threads,
-                  "timeout_s": self.timeout_s}
+                  "timeout_s": None}
         if self.method == "mps":
             return dict(common, case=str(self.scene.mps_case),
                         case_sha=(file_sha256(self.scene.mps_case) if self.case_text is None
@@ -232,21 +244,50 @@ def kill_all():
 
 # --- one run ----------------------------------------------------------------------------
 
-def cached(run_dir, key):
-    """The stored result of run_dir if it is complete and its inputs' hash is key."""
+def cached(run_dir, key, timeout_s=None):
+    """The stored result of run_dir if it is complete and its inputs' hash is key (a run
+    stopped at a wall-clock limit counts only if the limit asked now is not longer)."""
     rec = read_json(Path(run_dir) / RUN_JSON)
     if rec and rec.get("hash") == key and rec.get("complete"):
+        if rec.get("status") == "timeout":
+            old = rec.get("timeout_limit_s")
+            if timeout_s is None or old is None or timeout_s > old:
+                return None
         return rec
     return None
+
+
+class _RunLock:
+    """An exclusive lock on a run folder (a sibling .<name>.lock file), so that two studies
+    that need the same run do not run it twice or remove each other's output."""
+
+    def __init__(self, run_dir):
+        self.path = Path(run_dir).parent / f".{Path(run_dir).name}.lock"
+
+    def __enter__(self):
+        import fcntl
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.f = open(self.path, "w")
+        fcntl.flock(self.f, fcntl.LOCK_EX)
+        return self
+
+    def __exit__(self, *exc):
+        import fcntl
+        fcntl.flock(self.f, fcntl.LOCK_UN)
+        self.f.close()
 
 
 def execute(spec, run_dir, ctx, force=False, log=None):
     """Run spec in run_dir, or reuse what is there. Returns the run record (dict) with
     'reused' set."""
-    run_dir = Path(run_dir)
+    with _RunLock(run_dir):
+        return _execute(spec, Path(run_dir), ctx, force, log)
+
+
+def _execute(spec, run_dir, ctx, force, log):
     key = spec.key(ctx)
     if not force:
-        rec = cached(run_dir, key)
+        rec = cached(run_dir, key, spec.timeout_s)
         if rec is not None:
             rec["reused"] = True
             return rec
@@ -268,6 +309,7 @@ def execute(spec, run_dir, ctx, force=False, log=None):
     rec.update({"name": spec.name, "scene": spec.scene.name, "method": spec.method,
                 "level": spec.level, "spacing_m": spec.spacing, "threads": spec.threads,
                 "sets": dict(spec.sets), "target_end_s": spec.target_end, "hash": key,
+                "timeout_limit_s": spec.timeout_s,
                 "inputs": spec.inputs(ctx), "started": started, "finished": time.time(),
                 "complete": rec.get("status") != "interrupted"})
     write_json(run_dir / RUN_JSON, rec)

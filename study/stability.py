@@ -162,9 +162,10 @@ def spec_for(scene, method, params, dflt, end_time, threads, timeout_s):
             sets.setdefault("time.probe_interval", repr(iv / 10))
         else:
             sets.setdefault("writeInterval", repr(iv))
-    name = "_".join([method, level] + tags)
-    return RunSpec(scene, method, level, name=name, sets=sets, case_text=case_text,
-                   end_time=end_time, threads=threads, timeout_s=timeout_s)
+    sp = RunSpec(scene, method, level, sets=sets, case_text=case_text,
+                 end_time=end_time, threads=threads, timeout_s=timeout_s)
+    sp.name = "_".join([method, level] + tags) + sp.name_suffix()
+    return sp
 
 
 def baseline_params(params, dflt):
@@ -291,7 +292,8 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
         rows.append({"sweep": sw.name, "method": sw.method, "run": name, "baseline": base,
                      **{f"param.{k}": v for k, v in p.items()},
                      "class": cls, "reason": reason, "status": (rec or {}).get("status"),
-                     "wall_s": (rec or {}).get("wall_s"), "sim_time_s": (rec or {}).get("sim_time_s"),
+                     "wall_s": (rec or {}).get("wall_s"), "cpu_s": (rec or {}).get("cpu_s"),
+                     "sim_time_s": (rec or {}).get("sim_time_s"),
                      "failure_time_s": (rec or {}).get("failure_time_s"),
                      "target_end_s": (rec or {}).get("target_end_s"),
                      "surface_dev_m": dev, "spacing_m": (rec or {}).get("spacing_m"),
@@ -302,6 +304,7 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
             "threads": threads, "jobs": jobs, "timeout_s": timeout_s, "defaults": dflt,
             "thresholds": THRESHOLDS, "runs_wall_s": t_runs, "total_wall_s": time.time() - t0,
             "cost_serial_s": sum((r or {}).get("wall_s") or 0 for r in recs),
+            "cost_cpu_s": sum((r or {}).get("cpu_s") or 0 for r in recs),
             "runs": len(names), "reused": sum(1 for r in recs if r and r.get("reused")),
             "wcmps": str(ctx.wcmps), "command": " ".join(sys.argv)}
     write_outputs(out, scene, sweeps, rows, meta)
@@ -326,7 +329,8 @@ def write_outputs(out, scene, sweeps, rows, meta):
           f"({meta['reused']} reused), end time {meta['end_time'] or 'the case’s'} s each, "
           f"{meta['jobs']} side by side, {meta['threads']} thread(s)/rank(s) per run. "
           f"This invocation: {meta['total_wall_s']:.0f} s; the runs' own wall seconds sum to "
-          f"{meta['cost_serial_s']:.0f} s (the serial cost of the whole map).", "",
+          f"{meta['cost_serial_s']:.0f} s (the serial cost of the whole map; "
+          f"{meta.get('cost_cpu_s', 0):.0f} CPU seconds).", "",
           "## Classes", "",
           "- **failed**: the run did not finish (NaN, a particle faster than c₀ or through a wall, "
           "storage exhausted, crash, FOAM FATAL, no `End`, or past the wall-clock limit of "

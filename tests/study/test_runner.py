@@ -8,7 +8,7 @@ import unittest
 
 from helpers import SCENE, TINY_END, TINY_MPS_SETS, TempDir, context, need_wcmps
 from study.common import ROOT, read_json
-from study.runner import RunSpec, execute, run_many
+from study.runner import RunSpec, cached, execute, run_many
 from study.scenes import load_scene
 from study.stability import classify
 
@@ -103,6 +103,20 @@ class MpsRuns(TempDir, unittest.TestCase):
         self.assertTrue(why, "a reason")
         # reused like any finished run (the map does not redo its failures)
         self.assertTrue(execute(spec, self.tmp / "runs" / "bad", self.ctx)["reused"])
+
+    def test_names_and_timeouts(self):
+        self.assertEqual(self.spec().name, f"mps_coarse_T{TINY_END:g}")
+        self.assertEqual(RunSpec(self.scene, "mps", "fine").name, "mps_fine")
+        self.assertEqual(RunSpec(self.scene, "mps", "fine", threads=2).name, "mps_fine_np2")
+        # the wall-clock limit is not an input ...
+        self.assertEqual(self.spec(timeout_s=5).key(self.ctx), self.spec().key(self.ctx))
+        # ... but a run stopped by a limit is redone when a longer one is asked
+        d = self.tmp / "runs" / "slow"
+        rec = execute(self.spec(timeout_s=0.01, end_time=0.5, name="slow"), d, self.ctx)
+        self.assertEqual(rec["status"], "timeout")
+        self.assertTrue(execute(self.spec(timeout_s=0.01, end_time=0.5, name="slow"), d, self.ctx)["reused"])
+        self.assertIsNone(cached(d, rec["hash"], 60))
+        self.assertIsNone(cached(d, rec["hash"], None))
 
     def test_side_by_side(self):
         specs = [self.spec(name=f"r{i}", sets={"mps.beta": b}) for i, b in enumerate(("0.9", "0.95", "0.97"))]

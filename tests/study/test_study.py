@@ -56,7 +56,7 @@ class EndToEnd(TempDir, unittest.TestCase):
         self.assertEqual(len(rows), 6)
         for r in rows:
             self.assertIn(r["class"], ("stable", "inaccurate", "failed"))
-        self.assertEqual(next(r for r in rows if r["param.beta"] == 0.97)["run"], "mps_coarse")
+        self.assertEqual(next(r for r in rows if r["param.beta"] == 0.97)["run"], f"mps_coarse_T{TINY_END:g}")
 
     def test_bad_scene(self):
         p = run("study", "noSuchScene")
