@@ -74,7 +74,9 @@ TEST(Scenes, EachSceneRunsAFewHundredSteps) {
       const auto bad = solver.step();
       ASSERT_FALSE(bad.has_value()) << "step " << s << ": " << bad->reason;
     }
-    // The inlet has been feeding the buffer: storage slots were taken.
-    EXPECT_LT(solver.boundaries().storageMin(), c.storageParticles);
+    // The inlet buffer has been moving its rows on (at 0.06-0.25 m/s it takes more
+    // than these steps to bring in a whole new particle).
+    ASSERT_NE(solver.boundaries().inflow(), nullptr);
+    EXPECT_GT(solver.boundaries().inflow()->state().travelled.at(1), 0.0);
   }
 }
