@@ -130,9 +130,10 @@ def interp_loglog(x, xs, ys):
 
 # --- claim 1 ----------------------------------------------------------------------------
 
-INLET_SCENES = {  # scene: (level, probes 0.2 m and 0.5 m downstream of the inlet)
-    "ogee60_H100": ("coarse", ("inlet020", "inlet050")),
-    "channel": ("medium", ("inlet020", "inlet050")),
+INLET_SCENES = {  # scene: (level, probes near the inlet)
+    "channel": ("medium", ("inlet020", "inlet050")),       # 0.2 m and 0.5 m downstream of it
+    "ogee60_H100": ("coarse", ("inlet020", "inlet050")),   # 0.2 m and 0.5 m
+    "ogee45_H100": ("coarse", ("inlet010", "inlet020")),   # 0.10 m and 0.19 m (L_u = 0.25 m)
 }
 
 
@@ -358,7 +359,11 @@ def write_claims(path, c1, c2, c3, meta):
                 body.append([label, pr, fmt(s["mean"]) if s else "", fmt(s["std"]) if s else "",
                              fmt(r[f"q_{label}"]), f"{100 * r[f'q_{label}'] / r['q']:.0f} %" if r[f"q_{label}"] else "",
                              f"{rec.get('status')}" + (f": {rec.get('reason')}" if rec.get("reason") else "") if rec else "missing"])
-        md += [f"### {r['scene']} ({r['level']}, Δl = {r['spacing']:g} m, window {r['window'][0]:g}–{r['window'][1]:g} s)", "",
+        scene = load_scene(r["scene"])
+        dist = ", ".join(f"{pr} {scene.probes[pr][0] - scene.inlet['x']:.2f} m" for pr in r["probes"]
+                         if pr in scene.probes)
+        md += [f"### {r['scene']} ({r['level']}, Δl = {r['spacing']:g} m, window {r['window'][0]:g}–{r['window'][1]:g} s; "
+               f"probes downstream of the inlet: {dist})", "",
                _table(["inlet", "probe", "mean p [Pa]", "std p [Pa]", "q_out [m²/s]", "of q", "run"], body), "",
                f"**Verdict: {r['verdict']}** — {r['why']}.", ""]
         if r.get("plot"):
@@ -436,8 +441,8 @@ def write_claims(path, c1, c2, c3, meta):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="scripts/claims", description=(
         "Regenerate results/claims.md: the paper's claims with measured numbers and verdicts."))
-    ap.add_argument("--inlet-scenes", default="ogee60_H100,channel",
-                    help="claim 1 scenes (default ogee60_H100,channel)")
+    ap.add_argument("--inlet-scenes", default="channel,ogee60_H100,ogee45_H100",
+                    help="claim 1 scenes (default channel,ogee60_H100,ogee45_H100)")
     ap.add_argument("--wall-law-scene", default="ogee45_H100")
     ap.add_argument("--wall-law-levels", default="coarse,medium")
     ap.add_argument("--study-scenes", help="claim 3 scenes (default: every results/<scene>/runs.csv)")

@@ -3,8 +3,8 @@
 Each run is compared on its quasi-steady window against the references of the lines file,
 and against the other method's finest run. The lines file compare/lines/<scene>.toml is a
 template: the copy each comparison uses has absolute paths and the bed-pressure offset set
-so that every level is sampled at the same physical distance from the bed
-(Scene.bed_offset_m), whatever the spacing of the run.
+to 0.75 of the coarser spacing of the runs compared (Scene.bed_offset_for), in metres,
+whatever the spacing the MPS kernel uses.
 """
 import csv
 import math
@@ -70,6 +70,7 @@ def compare(scene, ctx, out_dir, mps=None, vof=None, window=None, plots=True, fo
     if scene.lines is None:
         return {"ok": False, "reason": f"no compare/lines/{scene.name}.toml", "curves": {}}
     spacing = mps["spacing_m"] if mps else vof["spacing_m"]
+    bed_offset = scene.bed_offset_for(mps and mps["spacing_m"], vof and vof["spacing_m"])
     w0, w1 = window
     refs = referenced_files(scene.lines)
     inputs = {"format": FORMAT, "lines_sha": file_sha256(scene.lines),
@@ -77,17 +78,17 @@ def compare(scene, ctx, out_dir, mps=None, vof=None, window=None, plots=True, fo
               "compare_sha": file_sha256(ctx.compare),
               "plot_script_sha": file_sha256(ROOT / "compare" / "plot_compare.py") if plots else None,
               "mps": mps["hash"] if mps else None, "vof": vof["hash"] if vof else None,
-              "window": [w0, w1], "spacing": spacing, "bed_offset_m": scene.bed_offset_m,
+              "window": [w0, w1], "spacing": spacing, "bed_offset_m": bed_offset,
               "plots": plots}
     key = json_sha256(inputs)
     rec = read_json(out_dir / COMPARE_JSON)
-    if not force and rec and rec.get("hash") == key:
+    if not force and rec and rec.get("hash") == key and rec.get("ok"):
         rec["reused"] = True
         return rec
     if out_dir.exists():
         shutil.rmtree(out_dir)
     out_dir.mkdir(parents=True)
-    lines = lines_copy(scene.lines, spacing, scene.bed_offset_m, out_dir / "lines.toml")
+    lines = lines_copy(scene.lines, spacing, bed_offset, out_dir / "lines.toml")
     cmd = ctx.nice + [str(ctx.compare), "--lines", str(lines), "--out", str(out_dir),
                       "--start", repr(float(w0)), "--end", repr(float(w1)),
                       "--spacing", repr(float(spacing)), "--python", PYTHON]

@@ -153,8 +153,9 @@ def _panels(rows, curve_info):
     return out
 
 
-def plot_speed_accuracy(path, scene_name, rows, curve_info, note=""):
-    """Error against wall seconds, one line per method, log axes, points labelled by level."""
+def plot_speed_accuracy(path, scene_name, rows, curve_info, note="", cost="wall_s"):
+    """Error against wall seconds (or cost = "cpu_s"), one line per method, log axes,
+    points labelled by level."""
     panels = _panels(rows, curve_info)
     if not panels:
         return None
@@ -166,9 +167,9 @@ def plot_speed_accuracy(path, scene_name, rows, curve_info, note=""):
     for ax, (curve, y, label) in zip(axes.flat, panels):
         info = curve_info[curve]
         for method in ("mps", "vof"):
-            pts = sorted([(r["wall_s"], r[f"{y}.{curve}.rmse"], r["level"]) for r in rows
+            pts = sorted([(r[cost], r[f"{y}.{curve}.rmse"], r["level"]) for r in rows
                           if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None
-                          and r.get("wall_s")], key=lambda p: p[0])
+                          and r.get(cost) and r[f"{y}.{curve}.rmse"] > 0], key=lambda p: p[0])
             if not pts:
                 continue
             ax.plot([p[0] for p in pts], [p[1] for p in pts], label=METHOD_LABEL[method],
@@ -178,7 +179,7 @@ def plot_speed_accuracy(path, scene_name, rows, curve_info, note=""):
                             fontsize=8, color=METHOD_STYLE[method]["color"])
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time of the run [s]")
+        ax.set_xlabel("wall time of the run [s]" if cost == "wall_s" else "CPU time of the run [s]")
         ax.set_ylabel(f"RMSE [{info.get('unit') or ''}]")
         ax.set_title(f"{curve_label(curve, info)}\n{label}", fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
@@ -208,8 +209,8 @@ def plot_convergence(path, scene_name, rows, curve_info, ords):
         for y, _ in yardsticks(rows, curve, info):
             for method in ("mps", "vof"):
                 pts = sorted([(r["spacing_m"], r[f"{y}.{curve}.rmse"]) for r in rows
-                              if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None],
-                             key=lambda p: p[0])
+                              if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None
+                              and r[f"{y}.{curve}.rmse"] > 0], key=lambda p: p[0])
                 if not pts:
                     continue
                 o = observed_order([p[0] for p in pts], [p[1] for p in pts])
@@ -268,6 +269,8 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
     ords = orders(rows, curve_info)
     ok_rows = [r for r in rows if r["status"] == "ok"]
     sa = plot_speed_accuracy(out / "speed_vs_accuracy.png", scene.name, ok_rows, curve_info)
+    sa_cpu = plot_speed_accuracy(out / "speed_vs_accuracy_cpu.png", scene.name, ok_rows, curve_info,
+                                 note=" — CPU seconds", cost="cpu_s")
     cv = plot_convergence(out / "convergence.png", scene.name, ok_rows, curve_info, ords)
     md = [f"# Paired study: {scene.name}", "",
           f"Written {time.strftime('%Y-%m-%d %H:%M')} by `{meta.get('command') or 'scripts/study'}`. "
@@ -280,8 +283,10 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
           "(coarse = 2 Δl, fine = Δl/2; the foam meshes: coarse h = 2 Δl, medium h = Δl, fine h = Δl/2).",
           f"- Averaging window (the case's [averaging]): {scene.window[0]}–{scene.window[1]} s; "
           "each run is compared over that part of it that it reached.",
-          f"- Bed pressure sampled {scene.bed_offset_m:g} m into the water along the bed normal "
-          "at every level.",
+          f"- Bed pressure sampled {scene.BED_OFFSET:g} × the coarser spacing of the runs "
+          "compared into the water along the bed normal (a point that far from the bed is "
+          "always inside a fluid cell of the staircase VOF mesh), so the samples approach the "
+          "wall as the resolution grows.",
           f"- Executables: `{meta.get('wcmps')}`, `{meta.get('compare')}`.",
           f"- This invocation: runs {meta.get('runs_wall_s', 0):.0f} s wall (jobs {meta.get('jobs')}, "
           f"{meta.get('np')} threads/ranks per run); study total {meta.get('total_wall_s', 0):.0f} s.",
@@ -301,6 +306,9 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
                "same height (cost of a given accuracy) or at the same abscissa (accuracy for a "
                "given cost). 'Against the other method's finest run' measures agreement, not "
                "truth.", ""]
+        if sa_cpu:
+            md += [f"The same against CPU seconds (less sensitive to what else runs on the "
+                   f"machine): [{sa_cpu.name}]({sa_cpu.name}).", ""]
     if cv:
         md += ["## Convergence", "", f"![convergence]({cv.name})", ""]
         if ords:

@@ -76,8 +76,8 @@ class RunSpec:
     name: str = None                 # folder name; default <method>_<level>
     sets: dict = field(default_factory=dict)
     # MPS: case keys for `--set KEY=VALUE` (VALUE in TOML syntax, e.g. '"fixed"', '0.5').
-    # VOF: maxCo (maxCo = maxAlphaCo, Allrun -maxCo), maxAlphaCo (alone), nAlphaSubCycles,
-    #      turbulence (laminar | kOmegaSST), writeInterval.
+    # VOF: maxCo (maxCo = maxAlphaCo, Allrun -maxCo), maxAlphaCo (alone), maxDeltaT,
+    #      nAlphaSubCycles, turbulence (laminar | kOmegaSST), writeInterval.
     case_text: str = None            # MPS: a derived case file (e.g. another inlet variant),
                                      # written to <run>/case.toml and run instead of the scene's
     end_time: float = None           # simulated end time; default the case's
@@ -426,11 +426,12 @@ def apply_foam_sets(case, sets):
         if n == 0:
             raise ValueError(f"{fv}: no nAlphaSubCycles entry to override")
         fv.write_text(new)
-    if "maxAlphaCo" in sets:
-        # After Allrun's '#sinclude controlDict.run': the later entry wins.
-        cd = case / "system" / "controlDict"
-        with open(cd, "a") as f:
-            f.write(f"\n// scripts/study override\nmaxAlphaCo      {float(sets['maxAlphaCo'])!r};\n")
+    for key in ("maxAlphaCo", "maxDeltaT"):
+        if key in sets:
+            # After Allrun's '#sinclude controlDict.run': the later entry wins.
+            cd = case / "system" / "controlDict"
+            with open(cd, "a") as f:
+                f.write(f"\n// scripts/study override\n{key:<15} {float(sets[key])!r};\n")
 
 
 ALLRUN_OPTIONS = {"maxCo": "-maxCo", "turbulence": "-turbulence", "writeInterval": "-writeInterval"}
@@ -439,7 +440,7 @@ ALLRUN_OPTIONS = {"maxCo": "-maxCo", "turbulence": "-turbulence", "writeInterval
 def _run_vof(spec, run_dir, ctx):
     case = run_dir / "case"
     copy_foam_case(spec.scene.foam_case, case)
-    unknown = set(spec.sets) - set(ALLRUN_OPTIONS) - {"nAlphaSubCycles", "maxAlphaCo"}
+    unknown = set(spec.sets) - set(ALLRUN_OPTIONS) - {"nAlphaSubCycles", "maxAlphaCo", "maxDeltaT"}
     if unknown:
         raise ValueError(f"unknown VOF override(s): {', '.join(sorted(unknown))}")
     apply_foam_sets(case, spec.sets)

@@ -55,13 +55,14 @@ class Scene:
     def has_foam(self):
         return self.foam_case is not None and (self.foam_case / "Allrun").is_file()
 
-    @property
-    def bed_offset_m(self):
-        """Distance into the water at which the bed pressure is sampled, the same for
-        every run of the scene so that every level is scored at the same points: 0.75 of the
-        coarse mesh's cell size (2 Δl). On the staircase (cartesian) VOF mesh a point at
-        more than 0.71 h along the bed normal always lies in a fluid cell."""
-        return 0.75 * self.spacing_at("coarse")
+    BED_OFFSET = 0.75
+
+    def bed_offset_for(self, *spacings):
+        """Distance into the water at which the bed pressure of a comparison is sampled:
+        0.75 of the coarser spacing (Δl or h) of the runs compared. On the staircase
+        (cartesian) VOF mesh a point more than 0.71 h along the bed normal always lies in a
+        fluid cell; the samples approach the wall as the resolution grows."""
+        return self.BED_OFFSET * max(s for s in spacings if s)
 
     def window_for(self, end_time=None):
         """The averaging window of a run that ends at end_time: [averaging] clipped to it.

@@ -5,7 +5,8 @@ every run as stable / inaccurate / failed with the reason, and draw the map.
 
 MPS sweeps: Courant number C × sound-speed ratio c0/U_max (coarse), C × resolution,
 β (the free-surface threshold), the inlet variant (buffer zone / fixed particles).
-VOF sweeps: maxCo (= maxAlphaCo) × mesh, maxCo × nAlphaSubCycles (coarse).
+VOF sweeps: maxCo (= maxAlphaCo) × mesh, maxCo × nAlphaSubCycles (coarse), and maxCo × mesh
+with the cases' Δt cap (maxDeltaT 0.01 s) lifted.
 
 Classes (THRESHOLDS below, stated in the report):
   failed      the run did not finish: NaN, a particle faster than c0 or through a wall
@@ -50,6 +51,7 @@ MPS_PARAMS = {"C": ("Courant number C", "time.courant"),
               "level": ("resolution", None),
               "inlet": ("inlet variant", None)}
 VOF_PARAMS = {"maxCo": ("maxCo = maxAlphaCo", "maxCo"),
+              "dtMax": ("maxDeltaT [s]", "maxDeltaT"),
               "nAlpha": ("nAlphaSubCycles", "nAlphaSubCycles"),
               "level": ("mesh", None)}
 
@@ -84,7 +86,11 @@ def sweeps_for(scene, methods=("mps", "vof")):
             out.append(Sweep("mps_inlet", "mps", ("inlet", ["buffer", "fixed"]), ("level", ["coarse", "medium"])))
     if "vof" in methods and scene.has_foam():
         out += [Sweep("vof_maxCo_mesh", "vof", ("maxCo", [0.1, 0.25, 0.5, 1.0, 2.0, 5.0]), ("level", ["coarse", "medium"])),
-                Sweep("vof_maxCo_nAlpha", "vof", ("maxCo", [0.5, 1.0, 2.0, 5.0]), ("nAlpha", [1, 2, 4]), {"level": "coarse"})]
+                Sweep("vof_maxCo_nAlpha", "vof", ("maxCo", [0.5, 1.0, 2.0, 5.0]), ("nAlpha", [1, 2, 4]), {"level": "coarse"}),
+                # the cases cap Δt at maxDeltaT = 0.01 s, which at the coarse mesh binds from
+                # maxCo ≈ 2: lift it to find where the Courant number itself breaks the run
+                Sweep("vof_maxCo_uncapped", "vof", ("maxCo", [1.0, 2.0, 5.0, 10.0, 20.0]),
+                      ("level", ["coarse", "medium"]), {"dtMax": 1.0})]
     return out
 
 
@@ -95,12 +101,15 @@ def defaults(scene):
     d = {"C": case.get("time", {}).get("courant", 0.2), "ratio": case.get("eos", {}).get("ratio", 10.0),
          "beta": case.get("mps", {}).get("beta", 0.97), "inlet": scene.inlet.get("type", "none"),
          "level": "medium"}
-    vof = {"maxCo": 0.5, "nAlpha": 1, "level": "medium"}
+    vof = {"maxCo": 0.5, "nAlpha": 1, "level": "medium", "dtMax": 0.01}
     if scene.has_foam():
         cd = (scene.foam_case / "system" / "controlDict").read_text()
         m = re.search(r"^\s*maxCo\s+([0-9.eE+-]+)\s*;", cd, re.M)
         if m:
             vof["maxCo"] = float(m.group(1))
+        m = re.search(r"^\s*maxDeltaT\s+([0-9.eE+-]+)\s*;", cd, re.M)
+        if m:
+            vof["dtMax"] = float(m.group(1))
         fv = (scene.foam_case / "system" / "fvSolution").read_text()
         m = re.search(r"\bnAlphaSubCycles\s+(\d+)\s*;", fv)
         if m:
@@ -472,7 +481,8 @@ def main(argv=None):
     ap.add_argument("--np", type=int, default=1, help="threads / ranks per run (default 1)")
     ap.add_argument("--end-time", type=float, help="simulated end time of every run (default: the case's)")
     ap.add_argument("--sweeps", help="comma-separated sweep names (default all): "
-                    "mps_C_ratio, mps_C_level, mps_beta, mps_inlet, vof_maxCo_mesh, vof_maxCo_nAlpha")
+                    "mps_C_ratio, mps_C_level, mps_beta, mps_inlet, vof_maxCo_mesh, vof_maxCo_nAlpha, "
+                    "vof_maxCo_uncapped")
     ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit per run [s] (default 900)")
     ap.add_argument("--results", help="results folder (default results/)")
     ap.add_argument("--dry-run", action="store_true", help="list the runs and stop")

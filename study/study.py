@@ -143,7 +143,7 @@ def run_study(scene, levels, methods, np_=1, jobs=1, end_time=None, results=None
     meta = {"scene": scene.name, "levels": list(levels), "methods": list(methods), "np": np_,
             "jobs": jobs, "end_time": end_time, "wcmps": str(ctx.wcmps),
             "compare": str(ctx.compare), "runs_wall_s": t_runs, "total_wall_s": time.time() - t0,
-            "bed_offset_m": scene.bed_offset_m, "window": scene.window,
+            "bed_offset": scene.BED_OFFSET, "window": scene.window,
             "finest": {m: (r["name"] if r else None) for m, r in finest.items()},
             "comparisons_failed": [c.get("out") for c in cmps if not c.get("ok")],
             "cpu_count": os.cpu_count(), "load_average": os.getloadavg(),

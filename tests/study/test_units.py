@@ -57,9 +57,10 @@ class Scenes(unittest.TestCase):
         self.assertAlmostEqual(e["upstream_depth"]["critical_depth"], (0.1115 ** 2 / 9.81) ** (1 / 3))
         self.assertEqual(load_scene("ogee45_H133").expectations()[0].get("target"), None)
 
-    def test_bed_offset_is_fixed_per_scene(self):
+    def test_bed_offset(self):
         s = load_scene(SCENE)
-        self.assertAlmostEqual(s.bed_offset_m, 0.0075)
+        self.assertAlmostEqual(s.bed_offset_for(0.0025, 0.01), 0.0075)
+        self.assertAlmostEqual(s.bed_offset_for(0.005, None), 0.00375)
 
 
 class LinesFiles(TempDir, unittest.TestCase):
