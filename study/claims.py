@@ -79,7 +79,7 @@ def better_verdict(mps, vof):
 
 
 def combine(verdicts):
-    v = [x for x in verdicts if x]
+    v = [x for x in verdicts if x and x != "not tested"]
     if not v:
         return "not tested"
     if all(x == "confirmed" for x in v):
@@ -130,26 +130,34 @@ def interp_loglog(x, xs, ys):
 
 # --- claim 1 ----------------------------------------------------------------------------
 
-INLET_SCENES = {  # scene: (level, probes near the inlet)
-    "channel": ("medium", ("inlet020", "inlet050")),       # 0.2 m and 0.5 m downstream of it
-    "ogee60_H100": ("coarse", ("inlet020", "inlet050")),   # 0.2 m and 0.5 m
-    "ogee45_H100": ("coarse", ("inlet010", "inlet020")),   # 0.10 m and 0.19 m (L_u = 0.25 m)
+INLET_PAIRS = {
+    # id: buffer scene, level, probes near the inlet, fixed variant (None: the buffer case with
+    # its [inlet] switched to fixed particles, everything else equal; or a scene of its own)
+    "channel": ("channel", "medium", ("inlet020", "inlet050"), None),
+    "channel_fixed": ("channel", "medium", ("inlet020", "inlet050"), "channel_fixed"),
+    "ogee60_H100": ("ogee60_H100", "coarse", ("inlet020", "inlet050"), None),
+    "ogee45_H100": ("ogee45_H100", "coarse", ("inlet010", "inlet020"), None),
 }
 
 
-def claim_inlet(ctx, results, jobs, threads, log, scenes):
+def claim_inlet(ctx, results, jobs, threads, log, ids):
     out = []
     items = []
-    for name in scenes:
-        level, probes = INLET_SCENES[name]
+    for pid in ids:
+        name, level, probes, fixed = INLET_PAIRS[pid]
         scene = load_scene(name)
         buf = RunSpec(scene, "mps", level, threads=threads)
-        fix = RunSpec(scene, "mps", level, name=f"mps_{level}_inletfixed",
-                      case_text=fixed_inlet_case(scene), threads=threads)
-        items += [(buf, results / name / "runs" / buf.name), (fix, results / name / "runs" / fix.name)]
+        if fixed is None:
+            fix = RunSpec(scene, "mps", level, name=f"mps_{level}_inletfixed",
+                          case_text=fixed_inlet_case(scene), threads=threads)
+            fdir = results / name / "runs" / fix.name
+        else:
+            fix = RunSpec(load_scene(fixed), "mps", level, threads=threads)
+            fdir = results / fixed / "runs" / fix.name
+        items += [(buf, results / name / "runs" / buf.name), (fix, fdir)]
     recs = run_many(items, ctx, jobs, log=log)
-    for i, name in enumerate(scenes):
-        level, probes = INLET_SCENES[name]
+    for i, pid in enumerate(ids):
+        name, level, probes, fixed = INLET_PAIRS[pid]
         scene = load_scene(name)
         rb, rf = recs[2 * i], recs[2 * i + 1]
         w0, w1, _ = scene.window_for(None)
@@ -170,15 +178,19 @@ def claim_inlet(ctx, results, jobs, threads, log, scenes):
         sb = {k: v["std"] for k, v in stats["buffer"].items()}
         sf = {k: v["std"] for k, v in stats["fixed"].items()} or None
         if not sb:
-            verdict, why = "not tested", f"the buffer-inlet run failed: {rb.get('status')} {rb.get('reason')}"
+            verdict, why = "not tested", (f"the buffer-inlet run failed ({rb.get('status')}: "
+                                          f"{rb.get('reason')}, at t = {fmt(rb.get('failure_time_s'))} s)")
         else:
             verdict, why = inlet_verdict(sb, sf, qb, qf, q,
-                                         fixed_status=f"{rf.get('status')}: {rf.get('reason')}" if rf else None)
-        png = plot_inlet(results / f"claims_inlet_{name}.png", name, series, probes, (w0, w1))
-        out.append({"scene": name, "level": level, "spacing": scene.spacing_at(level),
+                                         fixed_status=(f"{rf.get('status')}: {rf.get('reason')}, at t = "
+                                                       f"{fmt(rf.get('failure_time_s'))} s") if rf else None)
+        png = plot_inlet(results / f"claims_inlet_{pid}.png", pid, series, probes, (w0, w1))
+        what = ("the same case with fixed inlet particles (eq. 24), outlet unchanged" if fixed is None
+                else f"mpsCases/{fixed}.toml (fixed inlet particles and the depth-controlled outlet)")
+        out.append({"id": pid, "scene": name, "level": level, "spacing": scene.spacing_at(level),
                     "window": (w0, w1), "probes": probes, "stats": stats, "q": q, "q_buffer": qb,
                     "q_fixed": qf, "buffer": rb, "fixed": rf, "verdict": verdict, "why": why,
-                    "plot": png})
+                    "plot": png, "fixed_what": what})
     return out
 
 
@@ -261,8 +273,12 @@ def claim_wall_law(ctx, results, jobs, threads, log, scene_name, levels, referen
         row["verdict"] = closer_verdict(row.get("with"), row.get("without"))
         row["verdict_near"] = closer_verdict(row.get("with_near"), row.get("without_near"))
         rows.append(row)
-    v = combine([r["verdict"] for r in rows] + [r["verdict_near"] for r in rows])
-    return {"scene": scene_name, "rows": rows, "verdict": v, "reference": reference, "curve": curve}
+    v = [x for r in rows for x in (r["verdict"], r["verdict_near"]) if x]
+    overall = ("not tested" if not v else "confirmed" if all(x == "confirmed" for x in v)
+               else "not confirmed" if "confirmed" not in v else "mixed")
+    return {"scene": scene_name, "rows": rows, "verdict": overall, "reference": reference, "curve": curve,
+            "why": ("no level and no part of the profile is closer with the wall law by more than 5 %"
+                    if overall == "not confirmed" else "")}
 
 
 # --- claim 3 ----------------------------------------------------------------------------
@@ -304,10 +320,15 @@ def claim_accuracy(results, scenes):
                     e_vof = interp_loglog(r["wall_s"], vw, ve)
                     if e_vof is not None:
                         item["cost"].append((lvl, r["wall_s"], r[col], e_vof, better_verdict(r[col], e_vof)))
+                vc = [vof[l]["cpu_s"] for l in vof]
+                item["cost_cpu"] = []
+                for lvl, r in mps.items():
+                    e_vof = interp_loglog(r["cpu_s"], vc, ve)
+                    if e_vof is not None:
+                        item["cost_cpu"].append((lvl, r["cpu_s"], r[col], e_vof, better_verdict(r[col], e_vof)))
                 item["verdict_res"] = combine([x[3] for x in item["res"]])
-                item["verdict_cost"] = combine([x[4] for x in item["cost"]])
-                item["verdict"] = combine([item["verdict_res"], item["verdict_cost"]]
-                                          if item["cost"] else [item["verdict_res"]])
+                item["verdict_cost"] = combine([x[4] for x in item["cost"]] + [x[4] for x in item["cost_cpu"]])
+                item["verdict"] = combine([item["verdict_res"], item["verdict_cost"]])
                 out.append(item)
         hyd = [r for r in rows if r.get("hyd.discharge_coefficient") is not None or r.get("hyd.upstream_depth_m") is not None]
         if hyd:
@@ -362,7 +383,7 @@ def write_claims(path, c1, c2, c3, meta):
         scene = load_scene(r["scene"])
         dist = ", ".join(f"{pr} {scene.probes[pr][0] - scene.inlet['x']:.2f} m" for pr in r["probes"]
                          if pr in scene.probes)
-        md += [f"### {r['scene']} ({r['level']}, Δl = {r['spacing']:g} m, window {r['window'][0]:g}–{r['window'][1]:g} s; "
+        md += [f"### {r['id']}: buffer zone against {r['fixed_what']} ({r['level']}, Δl = {r['spacing']:g} m, window {r['window'][0]:g}–{r['window'][1]:g} s; "
                f"probes downstream of the inlet: {dist})", "",
                _table(["inlet", "probe", "mean p [Pa]", "std p [Pa]", "q_out [m²/s]", "of q", "run"], body), "",
                f"**Verdict: {r['verdict']}** — {r['why']}.", ""]
@@ -398,7 +419,7 @@ def write_claims(path, c1, c2, c3, meta):
            "From each study's `runs.csv` (`scripts/study <scene>`): the RMSE of each method "
            "against the reference, at matched resolution (Δl = h, the same level) and at "
            "matched cost (each MPS run against the VOF error interpolated, log-log, at the same "
-           "wall seconds, where the VOF runs span it). 'At least as well' = MPS RMSE ≤ 1.05 × VOF RMSE.", ""]
+           "wall seconds and at the same CPU seconds, where the VOF runs span it). 'At least as well' = MPS RMSE ≤ 1.05 × VOF RMSE.", ""]
     verdicts3 = []
     for it in c3:
         if it["quantity"] == "hydraulics":
@@ -423,11 +444,12 @@ def write_claims(path, c1, c2, c3, meta):
         md += [f"Reference: {it['reference']}.", "",
                _table(["level", "MPS RMSE", "VOF RMSE", "verdict"],
                       [[l, fmt(a), fmt(b), v or ""] for l, a, b, v in it["res"]]), ""]
-        if it["cost"]:
-            md += [_table(["MPS level", "wall [s]", "MPS RMSE", "VOF RMSE at that cost", "verdict"],
-                          [[l, fmt(w), fmt(a), fmt(b), v or ""] for l, w, a, b, v in it["cost"]]), ""]
+        if it["cost"] or it.get("cost_cpu"):
+            md += [_table(["MPS level", "cost", "MPS RMSE", "VOF RMSE at that cost", "verdict"],
+                          [[l, f"{fmt(w)} s wall", fmt(a), fmt(b), v or ""] for l, w, a, b, v in it["cost"]] +
+                          [[l, f"{fmt(w)} s CPU", fmt(a), fmt(b), v or ""] for l, w, a, b, v in it.get("cost_cpu", [])]), ""]
         else:
-            md += ["No matched-cost pair: the MPS runs' wall seconds lie outside the VOF runs' range.", ""]
+            md += ["No matched-cost pair: the MPS runs' costs lie outside the VOF runs' range.", ""]
         md += [f"Matched resolution: {it['verdict_res']}; matched cost: {it.get('verdict_cost', 'not tested')}; "
                f"**verdict: {it['verdict']}**.", ""]
     md += [f"**Claim 3 overall: {combine(verdicts3)}**"
@@ -441,8 +463,8 @@ def write_claims(path, c1, c2, c3, meta):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="scripts/claims", description=(
         "Regenerate results/claims.md: the paper's claims with measured numbers and verdicts."))
-    ap.add_argument("--inlet-scenes", default="channel,ogee60_H100,ogee45_H100",
-                    help="claim 1 scenes (default channel,ogee60_H100,ogee45_H100)")
+    ap.add_argument("--inlet-pairs", default=",".join(INLET_PAIRS),
+                    help="claim 1 pairs (default " + ",".join(INLET_PAIRS) + ")")
     ap.add_argument("--wall-law-scene", default="ogee45_H100")
     ap.add_argument("--wall-law-levels", default="coarse,medium")
     ap.add_argument("--study-scenes", help="claim 3 scenes (default: every results/<scene>/runs.csv)")
@@ -462,7 +484,7 @@ def main(argv=None):
 
     which = set(a.claims.split(","))
     try:
-        c1 = claim_inlet(ctx, results, a.jobs, a.np, log, a.inlet_scenes.split(",")) if "1" in which else []
+        c1 = claim_inlet(ctx, results, a.jobs, a.np, log, a.inlet_pairs.split(",")) if "1" in which else []
         c2 = None
         if "2" in which:
             scene = a.wall_law_scene

@@ -236,6 +236,20 @@ def classify(rec, scene, surface_dev=None, thresholds=THRESHOLDS):
     return "stable", ""
 
 
+def same_flow_rule(cls, reason, rec, base_rec, dev, scene):
+    """A run whose flow is identical to the default run's (same steps, surface deviation
+    exactly 0) takes the default run's class: the parameter changed nothing the flow sees
+    (e.g. β when the EOS clips tension to zero: every particle below β n0 < n0 has p = 0
+    anyway), only a diagnostic that depends on it (the interior density error) moved."""
+    if not (dev == 0.0 and rec and base_rec and rec.get("ok") and rec.get("steps") == base_rec.get("steps")):
+        return cls, reason
+    bcls, breason = classify(base_rec, scene, 0.0)
+    note = "the flow is identical to the default run's (same steps, same surface)"
+    if cls != bcls:
+        note += f"; only the density-error diagnostic moved ({reason})"
+    return bcls, "; ".join(x for x in (breason, note) if x)
+
+
 def short_reason(cls, reason):
     """A code for the map cell: η surface, q outflow, ρ density, V water balance, u>c0,
     Δx (moved more than Δl/2), wall, out (left the domain), NaN, storage, FATAL, crash, time."""
@@ -298,6 +312,8 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
         dev = surface_deviation(cmps.get(name), cmps.get(base), sw.method) if name != base else (0.0 if rec and rec.get("ok") else None)
         cls, reason = classify(rec, scene, dev)
         d = (rec or {}).get("details") or {}
+        if name != base:
+            cls, reason = same_flow_rule(cls, reason, rec, by_name.get(base), dev, scene)
         rows.append({"sweep": sw.name, "method": sw.method, "run": name, "baseline": base,
                      **{f"param.{k}": v for k, v in p.items()},
                      "class": cls, "reason": reason, "status": (rec or {}).get("status"),
@@ -307,6 +323,8 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
                      "target_end_s": (rec or {}).get("target_end_s"),
                      "surface_dev_m": dev, "spacing_m": (rec or {}).get("spacing_m"),
                      "density_error": d.get("final_density_error"),
+                     "dt_bound": d.get("dt_bound_last"), "max_courant": d.get("max_courant"),
+                     "steps": (rec or {}).get("steps"),
                      "q_out": d.get("q_out", d.get("discharge_out")),
                      "reused": (rec or {}).get("reused")})
     meta = {"scene": scene.name, "methods": list(methods), "end_time": end_time,
@@ -366,10 +384,15 @@ def write_outputs(out, scene, sweeps, rows, meta):
         for r in sel:
             body.append([f"{r.get('param.' + sw.x[0])}"] + ([f"{r.get('param.' + sw.y[0])}"] if sw.y else []) +
                         [r["class"] or "", fmt(r.get("failure_time_s")), fmt(r.get("wall_s")),
-                         fmt(r.get("surface_dev_m")), fmt(r.get("density_error")), fmt(r.get("q_out")),
-                         (r.get("reason") or "").replace("|", "/")[:160]])
-        head = [sw.x[0]] + ([sw.y[0]] if sw.y else []) + ["class", "failed at [s]", "wall [s]",
-                                                         "surface dev. [m]", "density err.", "q_out", "reason"]
+                         r.get("steps") or "",
+                         (r.get("dt_bound") or "") if sw.method == "mps" else fmt(r.get("max_courant")),
+                         fmt(r.get("surface_dev_m"))] +
+                        ([fmt(r.get("density_error"))] if sw.method == "mps" else []) +
+                        [fmt(r.get("q_out")), (r.get("reason") or "").replace("|", "/")[:200]])
+        head = [sw.x[0]] + ([sw.y[0]] if sw.y else []) + [
+            "class", "failed at [s]", "wall [s]", "steps",
+            "Δt bound (last)" if sw.method == "mps" else "max Co reached", "surface dev. [m]"] + \
+            (["density err."] if sw.method == "mps" else []) + ["q_out", "reason"]
         md += [f"## {sw.name}", "", _table(head, body), ""]
     write_text(out / "stability.md", "\n".join(md))
     write_json(out / "stability.json", meta)

@@ -15,7 +15,8 @@ from study.comparison import flatten, lines_copy, referenced_files
 from study.runner import (_foam_generated, apply_foam_sets, copy_foam_case, measure,
                           parse_interfoam_log)
 from study.scenes import LEVELS, discharge_coefficient, load_scene
-from study.stability import classify, fixed_inlet_case, short_reason, spec_for, defaults
+from study.stability import (classify, defaults, fixed_inlet_case, same_flow_rule,
+                             short_reason, spec_for)
 
 
 class Scenes(unittest.TestCase):
@@ -172,6 +173,19 @@ class Classification(unittest.TestCase):
                             surface_dev=0.005)
         self.assertEqual((cls, why), ("stable", ""))
         self.assertEqual(classify(None, self.scene)[0], None)
+
+    def test_identical_flow_keeps_the_default_class(self):
+        base = dict(self.rec(q_out=0.031, final_density_error=0.02), steps=100)
+        run = dict(self.rec(q_out=0.031, final_density_error=0.2), steps=100)
+        cls, why = classify(run, self.scene, 0.0)
+        self.assertEqual(cls, "inaccurate")
+        cls, why = same_flow_rule(cls, why, run, base, 0.0, self.scene)
+        self.assertEqual(cls, "stable")
+        self.assertIn("identical", why)
+        self.assertIn("density-error diagnostic", why)
+        moved = dict(run, steps=101)
+        self.assertEqual(same_flow_rule("inaccurate", "x", moved, base, 0.0, self.scene)[0], "inaccurate")
+        self.assertEqual(same_flow_rule("inaccurate", "x", run, base, 1e-6, self.scene)[0], "inaccurate")
 
     def test_default_points_are_one_run(self):
         d = defaults(self.scene)
