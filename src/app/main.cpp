@@ -5,14 +5,11 @@
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
 #include "wcmps/io/checkpoint.hpp"
-#include "wcmps/io/vtk_output.hpp"
 #include "wcmps/run.hpp"
 #include "wcmps/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <omp.h>
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include <boost/program_options.hpp>
 
@@ -20,7 +17,6 @@
 #include <array>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -152,13 +148,7 @@ int commandGeometry(const std::vector<std::string>& args) {
   return 0;
 }
 
-// Steps the case without writing anything and prints one line of figures:
-// throughput (particle-steps/s; neighbour visits/s: the particle-neighbour pairs
-// the step's four sums take, counted at the end of the run, times the steps, over
-// the wall time), memory (bytes the solver holds per particle; the process's peak
-// resident size per particle) and the wall time by phase. The output phase is one
-// snapshot (.vtp) written after the timed steps, scaled to the snapshots the run
-// would have written over the simulated time of the timed steps.
+// Steps the case without writing anything and prints one line of figures.
 int commandBench(const std::vector<std::string>& args) {
   CaseArguments a;
   long steps = 200;
@@ -174,8 +164,6 @@ int commandBench(const std::vector<std::string>& args) {
   for (int warm = 0; warm < 5; ++warm) solver.step();  // first touches, caches
   std::array<double, static_cast<std::size_t>(wcmps::Phase::Count)> before{};
   for (std::size_t p = 0; p < before.size(); ++p) before[p] = solver.phaseSeconds(static_cast<wcmps::Phase>(p));
-  const long sortsBefore = solver.sorts();
-  const double timeBefore = solver.time();
   const double start = omp_get_wtime();
   for (long s = 0; s < steps; ++s) {
     if (auto bad = solver.step()) {
@@ -186,55 +174,13 @@ int commandBench(const std::vector<std::string>& args) {
   const double wall = omp_get_wtime() - start;
   const auto& ps = solver.particles();
   const std::size_t particles = ps.size() - ps.count(wcmps::Kind::Storage);
-
-  // Neighbour visits of one step: velocity gradient, Laplacian and pressure
-  // gradient of each fluid particle, number density of fluid, wall and fixed inlet
-  // particles.
-  const auto& k = solver.constants();
-  double visits = 0.0;
-  for (std::size_t i = 0; i < solver.grid().activeCount(); ++i) {
-    const wcmps::Kind kind = ps.kind[i];
-    if (kind != wcmps::Kind::Fluid && kind != wcmps::Kind::Wall && kind != wcmps::Kind::InflowFixed) continue;
-    long nearD = 0, nearL = 0, nearP = 0;
-    solver.grid().forEachNeighbour(ps, i, ps.x[i], ps.y[i], std::max(k.reDensity, k.reLaplacian),
-                                   [&](std::size_t j, double, double, double r2) {
-                                     if (ps.kind[j] == wcmps::Kind::Storage) return;
-                                     if (r2 < k.reDensity * k.reDensity) {
-                                       ++nearD;
-                                       if (ps.kind[j] != wcmps::Kind::Dummy) ++nearP;
-                                     }
-                                     if (r2 < k.reLaplacian * k.reLaplacian) ++nearL;
-                                   });
-    visits += static_cast<double>(nearD);
-    if (kind == wcmps::Kind::Fluid) visits += static_cast<double>(nearD + nearL + nearP);
-  }
-
-  // One snapshot, timed, into a scratch directory.
-  const auto scratch = std::filesystem::temp_directory_path() / ("wcmps-bench-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(scratch);
-  const double writeStart = omp_get_wtime();
-  wcmps::writeParticlesVtp(scratch / "snapshot.vtp", ps, solver.time());
-  const double writeSeconds = omp_get_wtime() - writeStart;
-  std::filesystem::remove_all(scratch);
-  const double simulated = solver.time() - timeBefore;
-  const double snapshots = config.outputInterval > 0.0 ? simulated / config.outputInterval : 0.0;
-
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  const double peakBytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
-
   std::cout << "particles=" << particles << " fluid=" << ps.count(wcmps::Kind::Fluid) << " threads=" << omp_get_max_threads()
             << " steps=" << steps << " wall_s=" << wall
             << " particle_steps_per_s=" << static_cast<double>(particles) * steps / wall
-            << " fluid_particle_steps_per_s=" << static_cast<double>(ps.count(wcmps::Kind::Fluid)) * steps / wall
-            << " neighbour_visits_per_s=" << visits * static_cast<double>(steps) / wall
-            << " neighbour_visits_per_particle_step=" << visits / static_cast<double>(particles)
-            << " bytes_per_particle=" << static_cast<double>(solver.bytes()) / static_cast<double>(particles)
-            << " peak_rss_bytes_per_particle=" << peakBytes / static_cast<double>(particles)
-            << " sorts=" << solver.sorts() - sortsBefore;
+            << " fluid_particle_steps_per_s=" << static_cast<double>(ps.count(wcmps::Kind::Fluid)) * steps / wall;
   for (std::size_t p = 0; p < before.size(); ++p)
     std::cout << ' ' << wcmps::kPhaseNames[p] << "_s=" << solver.phaseSeconds(static_cast<wcmps::Phase>(p)) - before[p];
-  std::cout << " output_s=" << writeSeconds * snapshots << " output_snapshot_s=" << writeSeconds << '\n';
+  std::cout << '\n';
   return 0;
 }
 

@@ -45,35 +45,25 @@ std::size_t Particles::count(Kind k) const noexcept {
 
 namespace {
 template <class T>
-void applyOrder(std::vector<T>& a, const std::uint32_t* order, void* scratch) {
-  T* gathered = static_cast<T*>(scratch);
-  const T* src = a.data();
-  const std::size_t count = a.size();
-  for (std::size_t i = 0; i < count; ++i) gathered[i] = src[order[i]];
-  std::copy(gathered, gathered + count, a.data());
+void applyOrder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(a.size());
+  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = a[order[i]];
+  a.swap(scratch);
 }
 }  // namespace
 
-void Particles::permute(const std::uint32_t* order, void* scratch) {
-  for (auto* a : {&x, &y, &u, &v, &p, &n}) applyOrder(*a, order, scratch);
-  applyOrder(kind, order, scratch);
-  applyOrder(surface, order, scratch);
-  applyOrder(id, order, scratch);
-  applyOrder(nx, order, scratch);
-  applyOrder(ny, order, scratch);
-}
-
 void Particles::permute(const std::vector<std::uint32_t>& order) {
-  std::vector<double> scratch(order.size());
-  permute(order.data(), scratch.data());
-}
-
-std::size_t Particles::bytes() const noexcept {
-  std::size_t b = 0;
-  for (const auto* a : {&x, &y, &u, &v, &p, &n}) b += a->capacity() * sizeof(double);
-  b += kind.capacity() + surface.capacity() + id.capacity() * sizeof(std::uint32_t);
-  b += (nx.capacity() + ny.capacity()) * sizeof(float);
-  return b;
+  std::vector<double> d;
+  for (auto* a : {&x, &y, &u, &v, &p, &n}) applyOrder(*a, order, d);
+  std::vector<Kind> k;
+  applyOrder(kind, order, k);
+  std::vector<std::uint8_t> s;
+  applyOrder(surface, order, s);
+  std::vector<std::uint32_t> ids;
+  applyOrder(id, order, ids);
+  std::vector<float> f;
+  applyOrder(nx, order, f);
+  applyOrder(ny, order, f);
 }
 
 }  // namespace wcmps

@@ -7,18 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 namespace wcmps {
 
 namespace {
 constexpr long kWallCheckInterval = 20;  // steps between the through-the-wall checks
-constexpr long kMaxStepsBetweenSorts = 50;  // keeps neighbours close in memory
-
-// |u| as the step's checks take it (a plain sqrt: hypot's care for overflow costs
-// more than the rest of the correction loop).
-inline double speedOf(double u, double v) noexcept { return sqrtPure(u * u + v * v); }
 
 class PhaseTimer {
  public:
@@ -31,19 +25,6 @@ class PhaseTimer {
   double& total_;
   double start_;
 };
-// The cell size of the neighbour grid. The queries visit the cells a circle of the
-// search radius (plus the slack) reaches, row by row, so the cells need not be as
-// wide as the radius: narrower cells trim the visited area closer to the circle,
-// at the price of more rows and cell offsets.
-double gridCellSize(const CaseConfig& c) {
-  if (const char* h = std::getenv("WCMPS_CELL")) return std::atof(h) * c.spacing;  // TEMPORARY
-  return 0.5 * std::max(c.reDensityMetres(), c.reLaplacianMetres());
-}
-
-double sortSlack(const CaseConfig& c) {
-  if (const char* h = std::getenv("WCMPS_SORT_SLACK")) return std::atof(h) * c.spacing;  // TEMPORARY
-  return 0.25 * c.spacing;
-}
 }  // namespace
 
 OperatorConstants operatorConstants(const CaseConfig& c) {
@@ -59,15 +40,12 @@ OperatorConstants operatorConstants(const CaseConfig& c) {
 Solver::Solver(const CaseConfig& config, Particles particles)
     : config_(config),
       particles_(std::move(particles)),
-      grid_(config.domain, gridCellSize(config)),
+      // Cells one spacing wider than the density radius, so that searches at the
+      // predicted positions (moved < dl/2 in a step) still find every neighbour.
+      grid_(config.domain, std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
       constants_(operatorConstants(config)),
       viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw},
-      boundaries_(config),
-      sortSlack_(sortSlack(config)),
-      // The lists hold the Laplacian's neighbours at r^t and, with the predicted
-      // positions at most dl/2 away, every number-density neighbour at r*.
-      listRadius_(std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
-      useLists_(true) {
+      boundaries_(config) {
   scratch_.resize(particles_.size());
   grid_.update(particles_);
   numberDensityAndPressure();  // so that the state at t = 0 carries n and p
@@ -77,21 +55,9 @@ Solver::Solver(const CaseConfig& config, Particles particles)
 }
 
 std::optional<Instability> Solver::step() {
-  // Re-sort when the particles have drifted far enough from their cells that the
-  // widened searches cost more than a sort, and every step with open boundaries:
-  // they take storage slots past activeCount() and release particles mid-array, and
-  // the next step's sums must see the new set (storage sorted past the cells).
-  if (boundaries_.active() || drift_ > sortSlack_ || steps_ - lastSort_ >= kMaxStepsBetweenSorts) {
+  {
     PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Neighbours)]);
     grid_.update(particles_);
-    drift_ = 0.0;
-    lastSort_ = steps_;
-    ++sorts_;
-  }
-  {
-    // The step's neighbour lists at r^t, reused by all four sweeps (see neighbours.hpp).
-    PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Neighbours)]);
-    if (useLists_) grid_.buildLists(particles_, listRadius_, constants_.reDensity, kSumKinds);
   }
   predict();
   numberDensityAndPressure();
@@ -116,8 +82,7 @@ void Solver::predict() {
   const auto count = static_cast<long>(grid_.activeCount());
   const double dt = dt_.dt, gx = config_.gravity.x(), gy = config_.gravity.y();
   Particles& ps = particles_;
-  double speedMax = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : speedMax)
+#pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
@@ -127,10 +92,7 @@ void Solver::predict() {
     ps.v[i] += dt * scratch_.ay[i];
     ps.x[i] += dt * ps.u[i];         // (16): r* = r + dt u*
     ps.y[i] += dt * ps.v[i];
-    speedMax = std::max(speedMax, ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]);
   }
-  // The predicted positions lie at most dt |u*| from r^t.
-  grid_.setSlack(drift_ + dt * std::sqrt(speedMax));
 }
 
 void Solver::numberDensityAndPressure() {
@@ -151,9 +113,9 @@ std::optional<Instability> Solver::correct() {
   const double maxStep = 0.5 * config_.spacing;
   const Box box = config_.domain;
   Particles& ps = particles_;
-  double accelerationMax = 0.0, speedMax = 0.0;
+  double accelerationMax = 0.0;
   long firstBad = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) reduction(max : accelerationMax, speedMax) reduction(min : firstBad)
+#pragma omp parallel for schedule(static) reduction(max : accelerationMax) reduction(min : firstBad)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
@@ -162,21 +124,16 @@ std::optional<Instability> Solver::correct() {
     ps.v[i] += dv;
     ps.x[i] += dt * du;  // (17): r^{t+1} = r* + dt (u^{t+1} - u*)
     ps.y[i] += dt * dv;
-    const double ax = scratch_.ax[i] + scratch_.px[i], ay = scratch_.ay[i] + scratch_.py[i];
-    accelerationMax = std::max(accelerationMax, ax * ax + ay * ay);  // squared: one sqrt at the end
-    const double speed = speedOf(ps.u[i], ps.v[i]);
-    speedMax = std::max(speedMax, speed);
+    accelerationMax = std::max(accelerationMax, std::hypot(scratch_.ax[i] + scratch_.px[i], scratch_.ay[i] + scratch_.py[i]));
+    const double speed = std::hypot(ps.u[i], ps.v[i]);
     const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(speed);
     if (!finite || speed > maxSpeed || speed * dt > maxStep || !box.contains(ps.x[i], ps.y[i]))
       firstBad = std::min(firstBad, il);
   }
-  accelerationMax_ = std::sqrt(accelerationMax);
-  // r^{t+1} = r^t + dt u^{t+1}: the drift since the sort grows by at most dt max |u|.
-  drift_ += dt * speedMax;
-  grid_.setSlack(drift_);
+  accelerationMax_ = accelerationMax;
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
   const auto i = static_cast<std::size_t>(firstBad);
-  const double speed = speedOf(ps.u[i], ps.v[i]);
+  const double speed = std::hypot(ps.u[i], ps.v[i]);
   Instability bad{steps_ + 1, time_ + dt, ps.id[i], ps.position(i), ""};
   if (!std::isfinite(ps.x[i]) || !std::isfinite(ps.y[i]) || !std::isfinite(speed))
     bad.reason = "position or velocity is not finite (NaN or inf)";
@@ -206,19 +163,7 @@ std::optional<Instability> Solver::checkWalls() const {
 
 void Solver::applyBoundaries() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Boundaries)]);
-  if (!boundaries_.active()) return;
   boundaries_.apply(particles_, grid_.activeCount(), dt_.dt, time_);
-  // The inflow buffer moved its particles by dt u: widen the searches made before the
-  // next sort (probes) by that too.
-  const Particles& ps = particles_;
-  double speedMax = 0.0;
-  for (std::size_t i = 0, n = grid_.activeCount(); i < n; ++i)
-    if (ps.kind[i] == Kind::InflowBuffer) speedMax = std::max(speedMax, std::hypot(ps.u[i], ps.v[i]));
-  grid_.setSlack(drift_ + dt_.dt * speedMax);
-}
-
-std::size_t Solver::bytes() const noexcept {
-  return particles_.bytes() + lastGood_.bytes() + scratch_.bytes() + grid_.bytes();
 }
 
 void Solver::chooseTimeStep() {

@@ -27,17 +27,6 @@ struct Instability {
   std::string reason;
 };
 
-// Everything a run needs to continue bit for bit (checkpoint and restart): the
-// particles sorted by cell, the clock, the step control, the open boundaries.
-struct SolverState {
-  Particles particles;
-  double time = 0.0;
-  long steps = 0;
-  TimeStep dt;
-  double nuMax = 0.0, accelerationMax = 0.0, runMaxDensityError = 0.0;
-  OpenBoundaries::State boundaries;
-};
-
 enum class Phase { Neighbours, Prediction, NumberDensity, Pressure, Correction, Boundaries, Count };
 inline constexpr std::array<const char*, static_cast<std::size_t>(Phase::Count)> kPhaseNames{
     "neighbours", "prediction", "number_density", "pressure", "correction", "boundaries"};
@@ -63,15 +52,6 @@ class Solver {
   [[nodiscard]] double runMaxDensityError() const noexcept { return runMaxDensityError_; }
   [[nodiscard]] double phaseSeconds(Phase p) const noexcept { return phaseSeconds_[static_cast<std::size_t>(p)]; }
   [[nodiscard]] const OpenBoundaries& boundaries() const noexcept { return boundaries_; }
-  // Checkpoints: the state after a fresh sort by cell (which resets the sort
-  // schedule), so that a run restored from it takes exactly the steps the
-  // uninterrupted run takes. solver_state.cpp.
-  [[nodiscard]] SolverState saveState();
-  void restoreState(SolverState state);
-  // Re-sorts of the particles by cell so far (one at construction).
-  [[nodiscard]] long sorts() const noexcept { return sorts_; }
-  // Bytes held by the solver: particles, last good state, scratch, grid.
-  [[nodiscard]] std::size_t bytes() const noexcept;
 
  private:
   void predict();                  // (14)-(16)
@@ -90,12 +70,6 @@ class Solver {
   ViscositySettings viscosity_;
   Scratch scratch_;
   OpenBoundaries boundaries_;
-  double sortSlack_ = 0.0;  // re-sort when the particles may have drifted this far (m)
-  double drift_ = 0.0;      // bound on the distance moved since the last sort (m)
-  long lastSort_ = 0;       // steps_ at the last sort
-  long sorts_ = 1;
-  double listRadius_ = 0.0;  // radius of the step's neighbour lists (m)
-  bool useLists_ = true;
   TimeStep dt_;
   double time_ = 0.0;
   long steps_ = 0;

@@ -16,18 +16,8 @@ struct EquationOfState {
 
   [[nodiscard]] double stiffness() const noexcept { return rho0 * c0 * c0 / gamma; }
   [[nodiscard]] double pressure(double n, double n0) const noexcept {
-    const double ratio = n / n0;
-    const double p = stiffness() * (power(ratio) - 1.0);
+    const double p = stiffness() * (std::pow(n / n0, gamma) - 1.0);
     return (clampNegative && p < 0.0) ? 0.0 : p;
-  }
-  // ratio^gamma; gamma = 7 (every case) by three multiplications instead of pow
-  // (within 2 ulp of it).
-  [[nodiscard]] double power(double ratio) const noexcept {
-    if (gamma == 7.0) {
-      const double r2 = ratio * ratio, r3 = r2 * ratio;
-      return r3 * r3 * ratio;
-    }
-    return std::pow(ratio, gamma);
   }
 };
 
