@@ -27,6 +27,17 @@ struct Instability {
   std::string reason;
 };
 
+// Everything a run needs to continue bit for bit (checkpoint and restart): the
+// particles sorted by cell, the clock, the step control, the open boundaries.
+struct SolverState {
+  Particles particles;
+  double time = 0.0;
+  long steps = 0;
+  TimeStep dt;
+  double nuMax = 0.0, accelerationMax = 0.0, runMaxDensityError = 0.0;
+  OpenBoundaries::State boundaries;
+};
+
 enum class Phase { Neighbours, Prediction, NumberDensity, Pressure, Correction, Boundaries, Count };
 inline constexpr std::array<const char*, static_cast<std::size_t>(Phase::Count)> kPhaseNames{
     "neighbours", "prediction", "number_density", "pressure", "correction", "boundaries"};
@@ -52,6 +63,10 @@ class Solver {
   [[nodiscard]] double runMaxDensityError() const noexcept { return runMaxDensityError_; }
   [[nodiscard]] double phaseSeconds(Phase p) const noexcept { return phaseSeconds_[static_cast<std::size_t>(p)]; }
   [[nodiscard]] const OpenBoundaries& boundaries() const noexcept { return boundaries_; }
+  // Checkpoints: the state after a fresh sort by cell, so that a run restored from
+  // it takes exactly the steps the uninterrupted run takes. solver_state.cpp.
+  [[nodiscard]] SolverState saveState();
+  void restoreState(SolverState state);
 
  private:
   void predict();                  // (14)-(16)

@@ -8,9 +8,6 @@ SolverState Solver::saveState() {
   // A fresh sort puts the particles in the order a restored run starts from, and
   // resets the sort schedule the same way in both runs.
   grid_.update(particles_);
-  drift_ = 0.0;
-  lastSort_ = steps_;
-  ++sorts_;
   SolverState s;
   s.particles = particles_;
   s.time = time_;
@@ -34,8 +31,6 @@ void Solver::restoreState(SolverState s) {
   boundaries_.restore(s.boundaries);
   scratch_.resize(particles_.size());
   grid_.update(particles_);  // already sorted: the order stays, the cells are rebuilt
-  drift_ = 0.0;
-  lastSort_ = steps_;
   lastGood_ = particles_;
   lastGoodTime_ = time_;
 }
