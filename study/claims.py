@@ -136,6 +136,7 @@ INLET_PAIRS = {
     "channel": ("channel", "medium", ("inlet020", "inlet050"), None),
     "channel_fixed": ("channel", "medium", ("inlet020", "inlet050"), "channel_fixed"),
     "ogee60_H100": ("ogee60_H100", "coarse", ("inlet020", "inlet050"), None),
+    "ogee60_H100_medium": ("ogee60_H100", "medium", ("inlet020", "inlet050"), None),
     "ogee45_H100": ("ogee45_H100", "coarse", ("inlet010", "inlet020"), None),
 }
 
@@ -377,8 +378,9 @@ def write_claims(path, c1, c2, c3, meta):
             rec = r[label]
             for pr in r["probes"]:
                 s = r["stats"][label].get(pr)
+                qv = r[f"q_{label}"]
                 body.append([label, pr, fmt(s["mean"]) if s else "", fmt(s["std"]) if s else "",
-                             fmt(r[f"q_{label}"]), f"{100 * r[f'q_{label}'] / r['q']:.0f} %" if r[f"q_{label}"] else "",
+                             fmt(qv) if qv is not None else "", f"{100 * qv / r['q']:.0f} %" if qv is not None else "",
                              f"{rec.get('status')}" + (f": {rec.get('reason')}" if rec.get("reason") else "") if rec else "missing"])
         scene = load_scene(r["scene"])
         dist = ", ".join(f"{pr} {scene.probes[pr][0] - scene.inlet['x']:.2f} m" for pr in r["probes"]
