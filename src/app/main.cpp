@@ -10,6 +10,7 @@
 #include "wcmps/solver.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <boost/program_options.hpp>
 
@@ -164,20 +165,32 @@ int commandBench(const std::vector<std::string>& args) {
   for (int warm = 0; warm < 5; ++warm) solver.step();  // first touches, caches
   std::array<double, static_cast<std::size_t>(wcmps::Phase::Count)> before{};
   for (std::size_t p = 0; p < before.size(); ++p) before[p] = solver.phaseSeconds(static_cast<wcmps::Phase>(p));
+  double listEntries = 0.0;  // summed over the measured steps
   const double start = omp_get_wtime();
   for (long s = 0; s < steps; ++s) {
     if (auto bad = solver.step()) {
       std::cerr << "wcmps bench: unstable at step " << bad->step << ": " << bad->reason << '\n';
       return 3;
     }
+    listEntries += static_cast<double>(solver.neighbourList().entries());
   }
   const double wall = omp_get_wtime() - start;
+  // Each list is swept four times a step (SPS gradient, viscous term, number
+  // density, pressure gradient); the SPS sweep only with turbulence on.
+  const double sweeps = config.sps ? 4.0 : 3.0;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peakBytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
   const auto& ps = solver.particles();
   const std::size_t particles = ps.size() - ps.count(wcmps::Kind::Storage);
   std::cout << "particles=" << particles << " fluid=" << ps.count(wcmps::Kind::Fluid) << " threads=" << omp_get_max_threads()
             << " steps=" << steps << " wall_s=" << wall
             << " particle_steps_per_s=" << static_cast<double>(particles) * steps / wall
-            << " fluid_particle_steps_per_s=" << static_cast<double>(ps.count(wcmps::Kind::Fluid)) * steps / wall;
+            << " fluid_particle_steps_per_s=" << static_cast<double>(ps.count(wcmps::Kind::Fluid)) * steps / wall
+            << " neighbours_per_particle=" << listEntries / steps / static_cast<double>(particles)
+            << " neighbour_visits_per_s=" << sweeps * listEntries / wall
+            << " bytes_per_particle=" << static_cast<double>(solver.bytes()) / static_cast<double>(ps.size())
+            << " peak_rss_bytes_per_particle=" << peakBytes / static_cast<double>(ps.size());
   for (std::size_t p = 0; p < before.size(); ++p)
     std::cout << ' ' << wcmps::kPhaseNames[p] << "_s=" << solver.phaseSeconds(static_cast<wcmps::Phase>(p)) - before[p];
   std::cout << '\n';

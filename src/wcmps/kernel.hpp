@@ -4,11 +4,20 @@
 // lattice_constants.hpp.
 #pragma once
 
+#include <cmath>
+
 namespace wcmps {
 
 [[nodiscard]] constexpr double kernelWeight(double r, double re) noexcept {
   if (r >= re || r < 0.0) return 0.0;
   const double s = 1.0 - r / re;
+  return s * s * s;
+}
+
+// The same weight for a pair already known to lie inside r_e, from r^2 and 1/r_e:
+// the sweeps' form (no branch, no division; equal to kernelWeight to round-off).
+[[nodiscard]] inline double kernelWeightInside(double r2, double inverseRe) noexcept {
+  const double s = 1.0 - std::sqrt(r2) * inverseRe;
   return s * s * s;
 }
 

@@ -33,6 +33,10 @@ class NeighbourGrid {
 
   [[nodiscard]] double cellSize() const noexcept { return cellSize_; }
   [[nodiscard]] const Box& domain() const noexcept { return domain_; }
+  // Bytes held by the cell arrays (capacity).
+  [[nodiscard]] std::size_t bytes() const noexcept {
+    return (cellStart_.capacity() + cellOf_.capacity() + order_.capacity() + counts_.capacity()) * sizeof(std::uint32_t);
+  }
   // Number of particles placed in cells (all but storage).
   [[nodiscard]] std::size_t activeCount() const noexcept { return activeCount_; }
 
@@ -55,6 +59,23 @@ class NeighbourGrid {
         if (r2 < r2max && j != i) f(static_cast<std::size_t>(j), dx, dy, r2);
       }
     }
+  }
+
+  // The index ranges of the 3x3 block of cells around (px, py): one per row of
+  // cells (three cells of a row are contiguous in the sorted order). Returns the
+  // number of rows (fewer at the domain border).
+  struct IndexRange {
+    std::uint32_t begin = 0, end = 0;
+  };
+  int blockRows(double px, double py, IndexRange (&rows)[3]) const noexcept {
+    const int cx = cellX(px), cy = cellY(py);
+    int count = 0;
+    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy) {
+      const int row = jy * nx_;
+      const int c0 = row + std::max(cx - 1, 0), c1 = row + std::min(cx + 1, nx_ - 1);
+      rows[count++] = {cellStart_[static_cast<std::size_t>(c0)], cellStart_[static_cast<std::size_t>(c1) + 1]};
+    }
+    return count;
   }
 
   // The same for a point that is not a particle (probes, interpolation).

@@ -43,6 +43,13 @@ std::size_t Particles::count(Kind k) const noexcept {
   return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
 }
 
+std::size_t Particles::bytes() const noexcept {
+  std::size_t total = 0;
+  for (const auto* a : {&x, &y, &u, &v, &p, &n}) total += a->capacity() * sizeof(double);
+  return total + kind.capacity() * sizeof(Kind) + surface.capacity() + id.capacity() * sizeof(std::uint32_t) +
+         (nx.capacity() + ny.capacity()) * sizeof(float);
+}
+
 namespace {
 template <class T>
 void applyOrder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {

@@ -47,7 +47,7 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw},
       boundaries_(config) {
   scratch_.resize(particles_.size());
-  grid_.update(particles_);
+  updateNeighbours();
   numberDensityAndPressure();  // so that the state at t = 0 carries n and p
   lastGood_ = particles_;
   nuMax_ = config_.viscosity;
@@ -55,10 +55,7 @@ Solver::Solver(const CaseConfig& config, Particles particles)
 }
 
 std::optional<Instability> Solver::step() {
-  {
-    PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Neighbours)]);
-    grid_.update(particles_);
-  }
+  updateNeighbours();
   predict();
   numberDensityAndPressure();
   auto failure = correct();
@@ -75,10 +72,19 @@ std::optional<Instability> Solver::step() {
   return std::nullopt;
 }
 
+void Solver::updateNeighbours() {
+  PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Neighbours)]);
+  grid_.update(particles_);
+  // Radius: the cell size, r_e + dl, so that the lists still hold every pair at the
+  // predicted positions (see neighbour_list.hpp).
+  const double ratio = grid_.cellSize() / config_.spacing;
+  neighbours_.build(particles_, grid_, grid_.cellSize(), static_cast<std::size_t>(3.1416 * ratio * ratio) + 1);
+}
+
 void Solver::predict() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Prediction)]);
-  nuMax_ = computeEffectiveViscosity(particles_, grid_, constants_, viscosity_, scratch_);
-  viscousAcceleration(particles_, grid_, constants_, viscosity_, scratch_);
+  nuMax_ = computeEffectiveViscosity(particles_, neighbours_, constants_, viscosity_, scratch_);
+  viscousAcceleration(particles_, neighbours_, constants_, viscosity_, scratch_);
   const auto count = static_cast<long>(grid_.activeCount());
   const double dt = dt_.dt, gx = config_.gravity.x(), gy = config_.gravity.y();
   Particles& ps = particles_;
@@ -97,14 +103,14 @@ void Solver::predict() {
 
 void Solver::numberDensityAndPressure() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::NumberDensity)]);
-  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, grid_, constants_, config_.eos, config_.beta);
+  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta);
   runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
 }
 
 std::optional<Instability> Solver::correct() {
   {
     PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Pressure)]);
-    pressureAcceleration(particles_, grid_, constants_, config_.density, config_.gradientForm, scratch_);
+    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.gradientForm, scratch_);
   }
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Correction)]);
   const auto count = static_cast<long>(grid_.activeCount());
@@ -124,8 +130,9 @@ std::optional<Instability> Solver::correct() {
     ps.v[i] += dv;
     ps.x[i] += dt * du;  // (17): r^{t+1} = r* + dt (u^{t+1} - u*)
     ps.y[i] += dt * dv;
-    accelerationMax = std::max(accelerationMax, std::hypot(scratch_.ax[i] + scratch_.px[i], scratch_.ay[i] + scratch_.py[i]));
-    const double speed = std::hypot(ps.u[i], ps.v[i]);
+    const double axi = scratch_.ax[i] + scratch_.px[i], ayi = scratch_.ay[i] + scratch_.py[i];
+    accelerationMax = std::max(accelerationMax, std::sqrt(axi * axi + ayi * ayi));
+    const double speed = std::sqrt(ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]);  // NaN or inf when not finite
     const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(speed);
     if (!finite || speed > maxSpeed || speed * dt > maxStep || !box.contains(ps.x[i], ps.y[i]))
       firstBad = std::min(firstBad, il);

@@ -7,6 +7,7 @@
 
 #include "wcmps/boundaries/open_boundaries.hpp"
 #include "wcmps/case.hpp"
+#include "wcmps/neighbour_list.hpp"
 #include "wcmps/neighbours.hpp"
 #include "wcmps/particles.hpp"
 #include "wcmps/physics/viscous_term.hpp"
@@ -58,17 +59,24 @@ class Solver {
   [[nodiscard]] const Particles& lastGoodState() const noexcept { return lastGood_; }
   [[nodiscard]] double lastGoodTime() const noexcept { return lastGoodTime_; }
   [[nodiscard]] const NeighbourGrid& grid() const noexcept { return grid_; }
+  [[nodiscard]] const NeighbourList& neighbourList() const noexcept { return neighbours_; }
   [[nodiscard]] const OperatorConstants& constants() const noexcept { return constants_; }
   [[nodiscard]] double maxDensityError() const noexcept { return maxDensityError_; }
   [[nodiscard]] double runMaxDensityError() const noexcept { return runMaxDensityError_; }
   [[nodiscard]] double phaseSeconds(Phase p) const noexcept { return phaseSeconds_[static_cast<std::size_t>(p)]; }
   [[nodiscard]] const OpenBoundaries& boundaries() const noexcept { return boundaries_; }
+  // Bytes of the per-particle arrays: the state, the last good state, the scratch,
+  // the cells and the neighbour lists (capacities; the benchmark's memory figure).
+  [[nodiscard]] std::size_t bytes() const noexcept {
+    return particles_.bytes() + lastGood_.bytes() + scratch_.bytes() + grid_.bytes() + neighbours_.bytes();
+  }
   // Checkpoints: the state after a fresh sort by cell, so that a run restored from
   // it takes exactly the steps the uninterrupted run takes. solver_state.cpp.
   [[nodiscard]] SolverState saveState();
   void restoreState(SolverState state);
 
  private:
+  void updateNeighbours();         // sort by cell, lists for the step's sweeps
   void predict();                  // (14)-(16)
   void numberDensityAndPressure(); // (5), (20), (22)
   std::optional<Instability> correct();  // (17) and the per-particle stability checks
@@ -81,6 +89,7 @@ class Solver {
   Particles lastGood_;
   double lastGoodTime_ = 0.0;
   NeighbourGrid grid_;
+  NeighbourList neighbours_;
   OperatorConstants constants_;
   ViscositySettings viscosity_;
   Scratch scratch_;

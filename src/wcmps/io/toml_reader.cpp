@@ -211,7 +211,10 @@ void applyOverride(toml::table& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw CaseError("--set " + assignment + ": expected key=value (value in TOML syntax, e.g. time.end_time=0.5)");
-  const std::string path = assignment.substr(0, eq);
+  // Spaces around the key are allowed, as in a case file (time.end_time = 3).
+  std::string path = assignment.substr(0, eq);
+  path.erase(0, path.find_first_not_of(" \t"));
+  path.erase(path.find_last_not_of(" \t") + 1);
   toml::table parsed;
   try {
     parsed = toml::parse("value = " + assignment.substr(eq + 1), std::string_view("--set"));

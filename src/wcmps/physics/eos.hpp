@@ -16,8 +16,17 @@ struct EquationOfState {
 
   [[nodiscard]] double stiffness() const noexcept { return rho0 * c0 * c0 / gamma; }
   [[nodiscard]] double pressure(double n, double n0) const noexcept {
-    const double p = stiffness() * (std::pow(n / n0, gamma) - 1.0);
+    const double ratio = n / n0;
+    // gamma = 7 (the default) by multiplication: pow() was 4 % of the step.
+    const double power = gamma == 7.0 ? seventh(ratio) : std::pow(ratio, gamma);
+    const double p = stiffness() * (power - 1.0);
     return (clampNegative && p < 0.0) ? 0.0 : p;
+  }
+
+ private:
+  [[nodiscard]] static double seventh(double x) noexcept {
+    const double x2 = x * x, x4 = x2 * x2;
+    return x4 * x2 * x;
   }
 };
 

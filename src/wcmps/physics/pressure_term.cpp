@@ -9,33 +9,40 @@
 
 namespace wcmps {
 
-double numberDensityAndPressure(Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
+double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                                 const EquationOfState& eos, double beta) {
-  const auto count = static_cast<long>(grid.activeCount());
-  const double n0 = k.density.n0, re = k.reDensity;
+  const auto count = static_cast<long>(list.count());
+  const double n0 = k.density.n0, re = k.reDensity, inverseRe = 1.0 / re;
   double maxError = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : maxError)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     const Kind ki = ps.kind[i];
-    if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed) continue;  // the buffer's p is prescribed
+    if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
     double n = 0.0;
-    grid.forEachNeighbour(ps, i, ps.x[i], ps.y[i], re, [&](std::size_t j, double, double, double r2) {
-      if (ps.kind[j] != Kind::Storage) n += kernelWeight(std::sqrt(r2), re);
-    });
+    const double xi = ps.x[i], yi = ps.y[i], re2 = re * re;
+    for (const std::uint32_t j : list.of(i)) {
+      const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
+      if (r2 < re2) n += kernelWeightInside(r2, inverseRe);
+    }
     ps.n[i] = n;
     const bool surface = isFreeSurface(n, n0, beta);
     ps.surface[i] = surface ? 1 : 0;
-    ps.p[i] = surface ? 0.0 : eos.pressure(n, n0);
+    const double p = surface ? 0.0 : eos.pressure(n, n0);
+    // Buffer particles keep their prescribed hydrostatic pressure unless they are
+    // compressed past it: a kinematic buffer particle that runs into slower fluid at
+    // the surface (both p = 0 there) would otherwise close in to half a spacing and
+    // fire the fluid particle off (measured in the channel: 2.6 m/s at t = 1.48 s).
+    ps.p[i] = ki == Kind::InflowBuffer ? std::max(ps.p[i], p) : p;
     if (ki == Kind::Fluid && !surface) maxError = std::max(maxError, std::abs(n / n0 - 1.0));
   }
   return maxError;
 }
 
-void pressureAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k, double rho0,
+void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
                           PressureGradientForm form, Scratch& scratch) {
-  const auto count = static_cast<long>(grid.activeCount());
-  const double re = k.reDensity;
+  const auto count = static_cast<long>(list.count());
+  const double re = k.reDensity, inverseRe = 1.0 / re;
   const double scale = -kDimensions / (k.density.n0 * rho0);
 
 #pragma omp parallel for schedule(static)
@@ -44,17 +51,18 @@ void pressureAcceleration(const Particles& ps, const NeighbourGrid& grid, const 
     if (!ps.isFluid(i)) continue;
     double pMin = ps.p[i];
     double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
-    grid.forEachNeighbour(ps, i, ps.x[i], ps.y[i], re, [&](std::size_t j, double dx, double dy, double r2) {
-      const Kind kj = ps.kind[j];
-      if (kj == Kind::Dummy || kj == Kind::Storage) return;
-      const double e = kernelWeight(std::sqrt(r2), re) / r2;
+    const double xi = ps.x[i], yi = ps.y[i], re2 = re * re;
+    for (const std::uint32_t j : list.of(i)) {
+      const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
+      if (r2 >= re2 || ps.kind[j] == Kind::Dummy) continue;
+      const double e = kernelWeightInside(r2, inverseRe) / r2;
       const double pj = ps.p[j];
       s1x += pj * dx * e;
       s1y += pj * dy * e;
       s0x += dx * e;
       s0y += dy * e;
       pMin = std::min(pMin, pj);
-    });
+    }
     // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
     const double pRef = form == PressureGradientForm::Minimum      ? pMin
                         : form == PressureGradientForm::Difference ? ps.p[i]

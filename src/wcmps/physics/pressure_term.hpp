@@ -11,17 +11,18 @@
 #pragma once
 
 #include "wcmps/case.hpp"
+#include "wcmps/neighbour_list.hpp"
 #include "wcmps/sweep_context.hpp"
 
 namespace wcmps {
 
 // n and p of fluid, wall and fixed-inlet particles; surface flags. Returns max |n/n0 - 1| over
 // fluid particles not on the free surface.
-double numberDensityAndPressure(Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
+double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                                 const EquationOfState& eos, double beta);
 
 // scratch.px/py = -(1/rho0) <grad p> for fluid particles.
-void pressureAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k, double rho0,
+void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
                           PressureGradientForm form, Scratch& scratch);
 
 }  // namespace wcmps

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "wcmps/physics/wall_law.hpp"
+#include "wcmps/neighbour_list.hpp"
 #include "wcmps/sweep_context.hpp"
 
 namespace wcmps {
@@ -25,11 +26,11 @@ struct ViscositySettings {
 };
 
 // Fills scratch.nuEff for fluid particles; returns the largest value.
-double computeEffectiveViscosity(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
+double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                                  const ViscositySettings& s, Scratch& scratch);
 
 // Fills scratch.ax/ay with the viscous acceleration of every fluid particle.
-void viscousAcceleration(const Particles& ps, const NeighbourGrid& grid, const OperatorConstants& k,
+void viscousAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                          const ViscositySettings& s, Scratch& scratch);
 
 }  // namespace wcmps
