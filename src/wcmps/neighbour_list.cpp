@@ -28,9 +28,10 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
     const std::size_t lo = count * t / nt, hi = count * (t + 1) / nt;
     // The buffer's size is its capacity (grown, never shrunk); `used` is the fill.
     std::vector<std::uint32_t>& buffer = chunks_[t];
-    // A fifth more than the lattice count, so that compressed regions fit without
-    // growing the buffer in later steps.
-    if (buffer.empty()) buffer.resize((hi - lo) * expectedPerParticle * 6 / 5 + 1024);
+    // The lattice count (above the mean of a flowing scene: 23-27 at radius 3.1 dl
+    // against 31); grown by an eighth when a compressed region needs more, so it
+    // settles after a few steps and memory stays near what the lists use.
+    if (buffer.empty()) buffer.resize((hi - lo) * expectedPerParticle + 1024);
     std::size_t used = 0;
     const double r2max = radius * radius;
     const double* xs = ps.x.data();
@@ -42,7 +43,7 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
         const int nrows = grid.blockRows(xs[i], ys[i], rows);
         std::size_t candidates = 0;
         for (int r = 0; r < nrows; ++r) candidates += rows[r].end - rows[r].begin;
-        if (used + candidates > buffer.size()) buffer.resize(std::max(2 * buffer.size(), used + candidates));
+        if (used + candidates > buffer.size()) buffer.resize(std::max(buffer.size() + buffer.size() / 8, used + candidates));
         std::uint32_t* out = buffer.data() + used;
         const double xi = xs[i], yi = ys[i];
         const auto self = static_cast<std::uint32_t>(i);

@@ -45,7 +45,8 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       grid_(config.domain, std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
       constants_(operatorConstants(config)),
       viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw},
-      boundaries_(config) {
+      boundaries_(config),
+      wallDistance_(config.walls) {
   scratch_.resize(particles_.size());
   updateNeighbours();
   numberDensityAndPressure();  // so that the state at t = 0 carries n and p
@@ -153,7 +154,8 @@ std::optional<Instability> Solver::correct() {
   return bad;
 }
 
-std::optional<Instability> Solver::checkWalls() const {
+std::optional<Instability> Solver::checkWalls() {
+  PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::WallCheck)]);
   const Particles& ps = particles_;
   const auto count = static_cast<long>(grid_.activeCount());
   const double limit = -config_.spacing;  // beyond the first dummy layer
@@ -161,7 +163,7 @@ std::optional<Instability> Solver::checkWalls() const {
 #pragma omp parallel for schedule(static) reduction(min : firstBad)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
-    if (ps.isFluid(i) && fluidSideDistance(config_.walls, ps.position(i)) < limit) firstBad = std::min(firstBad, il);
+    if (ps.isFluid(i) && wallDistance_.fluidSide(ps.position(i)) < limit) firstBad = std::min(firstBad, il);
   }
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
   const auto i = static_cast<std::size_t>(firstBad);

@@ -13,6 +13,7 @@
 #include "wcmps/physics/viscous_term.hpp"
 #include "wcmps/sweep_context.hpp"
 #include "wcmps/time_step.hpp"
+#include "wcmps/wall_distance.hpp"
 
 #include <array>
 #include <optional>
@@ -39,9 +40,9 @@ struct SolverState {
   OpenBoundaries::State boundaries;
 };
 
-enum class Phase { Neighbours, Prediction, NumberDensity, Pressure, Correction, Boundaries, Count };
+enum class Phase { Neighbours, Prediction, NumberDensity, Pressure, Correction, Boundaries, WallCheck, Count };
 inline constexpr std::array<const char*, static_cast<std::size_t>(Phase::Count)> kPhaseNames{
-    "neighbours", "prediction", "number_density", "pressure", "correction", "boundaries"};
+    "neighbours", "prediction", "number_density", "pressure", "correction", "boundaries", "wall_check"};
 
 class Solver {
  public:
@@ -80,7 +81,7 @@ class Solver {
   void predict();                  // (14)-(16)
   void numberDensityAndPressure(); // (5), (20), (22)
   std::optional<Instability> correct();  // (17) and the per-particle stability checks
-  std::optional<Instability> checkWalls() const;
+  std::optional<Instability> checkWalls();
   void applyBoundaries();          // inflow buffer, outflow, recycling (SPEC §4)
   void chooseTimeStep();           // (21) and the viscous / acceleration bounds
 
@@ -94,6 +95,7 @@ class Solver {
   ViscositySettings viscosity_;
   Scratch scratch_;
   OpenBoundaries boundaries_;
+  WallDistance wallDistance_;
   TimeStep dt_;
   double time_ = 0.0;
   long steps_ = 0;

@@ -86,8 +86,30 @@ struct Nearest {
   Vec2 normal;  // left normal, bisected at a shared vertex
 };
 
+// The left normal of segment i at parameter u; at a shared vertex the side comes
+// from the angle-bisecting normal, which is what makes the sign right on both
+// sides of a corner.
+Vec2 normalAt(const std::vector<Vec2>& points, std::size_t i, double u) {
+  const Vec2& a = points[i - 1];
+  const Vec2& b = points[i];
+  Vec2 normal = leftNormal(a, b);
+  if (u >= 1.0 && i + 1 < points.size()) normal = (normal + leftNormal(b, points[i + 1])).normalized();
+  if (u <= 0.0 && i > 1) normal = (normal + leftNormal(points[i - 2], a)).normalized();
+  return normal;
+}
+
+Nearest onSegment(const std::vector<Vec2>& points, std::size_t i, const Vec2& p) {
+  const Vec2& a = points[i - 1];
+  const Vec2& b = points[i];
+  const double u = segmentParameter(a, b, p);
+  const Vec2 q = a + u * (b - a);
+  return {(p - q).norm(), q, normalAt(points, i, u)};
+}
+
 Nearest nearest(const std::vector<Vec2>& points, const Vec2& p) {
   Nearest best{std::numeric_limits<double>::infinity(), Vec2::Zero(), Vec2(0.0, 1.0)};
+  std::size_t bestSegment = 0;
+  double bestU = 0.0;
   for (std::size_t i = 1; i < points.size(); ++i) {
     const Vec2& a = points[i - 1];
     const Vec2& b = points[i];
@@ -95,17 +117,21 @@ Nearest nearest(const std::vector<Vec2>& points, const Vec2& p) {
     const Vec2 q = a + u * (b - a);
     const double d = (p - q).norm();
     if (d < best.distance - 1e-14) {
-      // At a shared vertex the side comes from the angle-bisecting normal, which
-      // is what makes the sign right on both sides of a corner.
-      Vec2 normal = leftNormal(a, b);
-      if (u >= 1.0 && i + 1 < points.size()) normal = (normal + leftNormal(b, points[i + 1])).normalized();
-      if (u <= 0.0 && i > 1) normal = (normal + leftNormal(points[i - 2], a)).normalized();
-      best = {d, q, normal};
+      best.distance = d;
+      best.point = q;
+      bestSegment = i;
+      bestU = u;
     }
   }
+  if (bestSegment > 0) best.normal = normalAt(points, bestSegment, bestU);
   return best;
 }
 }  // namespace
+
+double signedDistanceToSegment(const std::vector<Vec2>& points, std::size_t i, const Vec2& p) {
+  const Nearest n = onSegment(points, i, p);
+  return (p - n.point).dot(n.normal) >= 0.0 ? n.distance : -n.distance;
+}
 
 double Polyline::signedDistance(const Vec2& p) const {
   if (points.size() < 2) return points.empty() ? std::numeric_limits<double>::infinity()

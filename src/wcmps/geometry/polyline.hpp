@@ -28,4 +28,9 @@ struct Polyline {
   [[nodiscard]] Vec2 leftNormalAt(const Vec2& p) const;
 };
 
+// Signed distance from p to segment i (points[i-1] .. points[i], i >= 1) of a
+// polyline, with the normal bisected at a shared vertex exactly as
+// Polyline::signedDistance does for its nearest segment.
+[[nodiscard]] double signedDistanceToSegment(const std::vector<Vec2>& points, std::size_t i, const Vec2& p);
+
 }  // namespace wcmps::geometry
