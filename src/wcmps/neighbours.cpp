@@ -21,13 +21,14 @@ void NeighbourGrid::update(Particles& ps) {
   const auto storageCell = static_cast<std::uint32_t>(cells);  // one bucket past the grid
   cellOf_.resize(count);
   counts_.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::uint32_t c = ps.kind[i] == Kind::Storage
-                                ? storageCell
-                                : static_cast<std::uint32_t>(cellY(ps.y[i]) * nx_ + cellX(ps.x[i]));
-    cellOf_[i] = c;
-    ++counts_[c];
+  const auto n = static_cast<long>(count);
+#pragma omp parallel for schedule(static)
+  for (long il = 0; il < n; ++il) {
+    const auto i = static_cast<std::size_t>(il);
+    cellOf_[i] = ps.kind[i] == Kind::Storage ? storageCell
+                                             : static_cast<std::uint32_t>(cellY(ps.y[i]) * nx_ + cellX(ps.x[i]));
   }
+  for (std::size_t i = 0; i < count; ++i) ++counts_[cellOf_[i]];
   // Exclusive prefix sum -> first slot of each cell; stable scatter keeps order.
   std::uint32_t running = 0;
   for (std::size_t c = 0; c <= cells; ++c) {

@@ -54,7 +54,9 @@ namespace {
 template <class T>
 void applyOrder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
   scratch.resize(a.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = a[order[i]];
+  const auto n = static_cast<long>(order.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) scratch[static_cast<std::size_t>(i)] = a[order[static_cast<std::size_t>(i)]];
   a.swap(scratch);
 }
 }  // namespace
