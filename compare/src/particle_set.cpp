@@ -9,6 +9,10 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
+#include <fstream>
+#include <string>
+
 #include <cmath>
 
 namespace mpsvof {
@@ -23,18 +27,34 @@ vtkDataArray* requireArray(vtkPolyData* data, const char* name, int components, 
                               std::to_string(components));
   return a;
 }
+bool endsWithClosingTag(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 64);
+  std::string end(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(end.data(), tail);
+  const auto last = end.find_last_not_of(" \t\r\n");
+  const std::string tag = "</VTKFile>";
+  return in && last != std::string::npos && last + 1 >= tag.size() && end.compare(last + 1 - tag.size(), tag.size(), tag) == 0;
+}
 }  // namespace
 
 ParticleSet readParticles(const std::filesystem::path& vtp, bool velocity, bool pressure) {
   if (!std::filesystem::is_regular_file(vtp)) throw InputError(vtp, "particle file listed in the collection not found");
+  // A file cut short (a run killed while writing, a full disk) can parse without an
+  // error from VTK, missing its last arrays: a complete one ends with </VTKFile>.
+  if (!endsWithClosingTag(vtp)) throw InputError(vtp, "truncated or corrupt: it does not end with </VTKFile>");
   vtkNew<vtkXMLPolyDataReader> reader;
   vtkNew<VtkErrorCatcher> errors;
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->SetFileName(vtp.string().c_str());
   reader->Update();
   vtkPolyData* data = reader->GetOutput();
-  if (errors->failed || !data)
-    throw InputError(vtp, "not a readable VTK XML PolyData file" + (errors->message.empty() ? "" : ": " + errors->message));
+  if (errors->failed || !data || reader->GetErrorCode() != 0)
+    throw InputError(vtp, "not a readable VTK XML PolyData file (truncated or corrupt?)" +
+                              (errors->message.empty() ? "" : ": " + errors->message));
   vtkDataArray* kind = requireArray(data, "kind", 1, vtp);
   vtkDataArray* vel = velocity ? requireArray(data, "velocity", 2, vtp) : nullptr;
   vtkDataArray* p = pressure ? requireArray(data, "pressure", 1, vtp) : nullptr;

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -47,6 +50,17 @@ TEST(Errors, FieldMissingFromTheData) {
   p = synth::prepareSmooth("nofield_vof", {}, {.timesWithoutAlpha = {0.2}});
   r = synth::runTool(synth::args(p, false, true) + " --spacing 0.02", p.dir);
   expectBadInput(r, p, {(p.vof / "0.2" / "alpha.water").string(), "missing"});
+}
+
+TEST(Errors, TruncatedParticleFile) {
+  auto p = synth::prepareSmooth("truncated_mps");
+  const fs::path vtp = p.mps / "particles_000000.vtp";
+  std::ifstream in(vtp, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  synth::writeText(vtp, text.substr(0, text.size() / 2));  // a run killed while writing
+  const auto r = synth::runTool(synth::args(p, true, false), p.dir);
+  expectBadInput(r, p, {"particles_000000.vtp", "truncated or corrupt"});
 }
 
 TEST(Errors, LineOutsideTheDomain) {

@@ -12,8 +12,8 @@ from helpers import SCENE, TempDir
 from study import report
 from study.common import ROOT, read_json
 from study.comparison import flatten, lines_copy, referenced_files
-from study.runner import (_foam_generated, apply_foam_sets, copy_foam_case, measure,
-                          parse_interfoam_log)
+from study.runner import (RUN_JSON, _foam_generated, apply_foam_sets, cached, copy_foam_case,
+                          measure, parse_interfoam_log)
 from study.scenes import LEVELS, discharge_coefficient, load_scene
 from study.stability import (classify, defaults, fixed_inlet_case, same_flow_rule,
                              short_reason, spec_for)
@@ -244,6 +244,24 @@ class Report(TempDir, unittest.TestCase):
         self.assertIn("![speed vs accuracy](speed_vs_accuracy.png)", md)
         self.assertIn("| WC-MPS | fine |", md)
         self.assertNotIn("crest_u", report.primary_curves(info))
+
+
+class Cache(TempDir, unittest.TestCase):
+    """A run folder that is missing, half-written or from other inputs is not reused:
+    the study runs it again instead of comparing a broken run."""
+    def test_missing_truncated_incomplete_or_stale_runs_are_not_reused(self):
+        run = self.tmp / "mps_medium"
+        self.assertIsNone(cached(run, "abc"))                       # no folder
+        run.mkdir()
+        self.assertIsNone(cached(run, "abc"))                       # no run.json
+        good = '{"hash": "abc", "complete": true, "status": "ok"}'
+        (run / RUN_JSON).write_text(good[: len(good) // 2])        # killed while writing
+        self.assertIsNone(cached(run, "abc"))
+        (run / RUN_JSON).write_text('{"hash": "abc", "complete": false, "status": "interrupted"}')
+        self.assertIsNone(cached(run, "abc"))
+        (run / RUN_JSON).write_text(good)
+        self.assertIsNone(cached(run, "other inputs"))
+        self.assertEqual(cached(run, "abc")["status"], "ok")
 
 
 class Measure(TempDir, unittest.TestCase):
