@@ -1,0 +1,62 @@
+"""The wall law in a uniform open channel (issue 3): mpsCases/channel.toml tilted so that
+gravity balances the log-law wall shear of its inflow (S = u_tau^2 / (g h), u_tau from the
+log law at the first particle row for U = 0.5 m/s: 0.0265 m/s), run with and without
+`wall_law`; the time-mean velocity of each particle row over x = 1.0-1.4 m and 6-8 s as
+u+ = u / u_tau against (1/kappa) ln(y+) + C+, with u_tau = sqrt(g S h) from the momentum
+balance of the uniform flow (not from the wall law itself).
+
+    /usr/bin/python3 -m study.wall_law_profile RUN_WITH RUN_WITHOUT
+(scripts/wall-law-profile runs both cases and calls this)."""
+import glob
+import math
+import sys
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+NU, KAPPA, C_PLUS, DL, G = 1.0e-6, 0.41, 5.2, 0.01, 9.81
+SLOPE = 0.00706 / G
+X_RANGE, FRAMES = (1.0, 1.4), (60, 80)   # output every 0.1 s: 6-8 s
+
+
+def row_means(run):
+    rows, tops = {}, []
+    for f in sorted(glob.glob(f"{run}/particles_*.vtp")):
+        if not FRAMES[0] <= int(f[-10:-4]) <= FRAMES[1]:
+            continue
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(f)
+        r.Update()
+        out = r.GetOutput()
+        xy = vtk_to_numpy(out.GetPoints().GetData())
+        kind = vtk_to_numpy(out.GetPointData().GetArray("kind"))
+        u = vtk_to_numpy(out.GetPointData().GetArray("velocity"))[:, 0]
+        fluid = (kind == 0) & (xy[:, 0] > X_RANGE[0]) & (xy[:, 0] < X_RANGE[1])
+        tops.append(xy[fluid, 1].max())
+        for row in range(1, 12):
+            sel = fluid & (np.abs(xy[:, 1] - row * DL) < DL / 2)
+            rows.setdefault(row, []).extend(u[sel].tolist())
+    if not tops:
+        sys.exit(f"wall_law_profile: {run}: no output frames in 6-8 s")
+    return {k: float(np.mean(v)) for k, v in rows.items() if v}, float(np.mean(tops)) + DL / 2
+
+
+def main(with_law, without_law):
+    for label, run in (("wall_law = true", with_law), ("wall_law = false", without_law)):
+        u, depth = row_means(run)
+        u_tau = math.sqrt(G * SLOPE * depth)
+        print(f"{label}: depth {depth:.4f} m, u_tau (momentum balance) {u_tau:.4f} m/s")
+        print("  row   y+     u [m/s]  u+     log law  u+ - log law")
+        for row in range(1, 6):
+            y_plus = row * DL * u_tau / NU
+            u_plus = u[row] / u_tau
+            law = math.log(y_plus) / KAPPA + C_PLUS
+            print(f"  {row:3d} {y_plus:6.0f}   {u[row]:.4f}  {u_plus:5.2f}  {law:5.2f}    {u_plus - law:+.2f}")
+        print("  rows 6-10 u:", " ".join(f"{u[r]:.3f}" for r in range(6, 11) if r in u))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])
