@@ -14,7 +14,6 @@ bool runsSweeps(Kind k) noexcept {
 
 void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double radius,
                           std::size_t expectedPerParticle) {
-  radius_ = radius;
   const std::size_t count = grid.activeCount();
   first_.resize(count);
   size_.resize(count);

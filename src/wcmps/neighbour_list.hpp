@@ -38,15 +38,24 @@ class NeighbourList {
   void build(const Particles& ps, const NeighbourGrid& grid, double radius, std::size_t expectedPerParticle);
 
   [[nodiscard]] Range of(std::size_t i) const noexcept { return {first_[i], first_[i] + size_[i]}; }
+  // Calls f(j, dx, dy, r2) for every j of i's list closer than sqrt(radius2) at the
+  // particles' current positions, (dx, dy) = x_j - x_i: the grid's forEachNeighbour
+  // over the list.
+  template <class F>
+  void forEachWithin(const Particles& ps, std::size_t i, double radius2, F&& f) const {
+    const double xi = ps.x[i], yi = ps.y[i];
+    for (const std::uint32_t j : of(i)) {
+      const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
+      if (r2 < radius2) f(static_cast<std::size_t>(j), dx, dy, r2);
+    }
+  }
   [[nodiscard]] std::size_t count() const noexcept { return first_.size(); }
-  [[nodiscard]] double radius() const noexcept { return radius_; }
   // Entries in all lists (pairs counted from both sides).
   [[nodiscard]] std::size_t entries() const noexcept;
   // Bytes held by the lists (capacity, not size).
   [[nodiscard]] std::size_t bytes() const noexcept;
 
  private:
-  double radius_ = 0.0;
   std::vector<std::vector<std::uint32_t>> chunks_;  // one per thread, contiguous blocks of i
   std::vector<const std::uint32_t*> first_;
   std::vector<std::uint32_t> size_;

@@ -40,27 +40,6 @@ class NeighbourGrid {
   // Number of particles placed in cells (all but storage).
   [[nodiscard]] std::size_t activeCount() const noexcept { return activeCount_; }
 
-  // Calls f(j, dx, dy, r2) for every particle j != i within radius of (px, py),
-  // where (dx, dy) = x_j - (px, py). radius must not exceed the cell size.
-  template <class F>
-  void forEachNeighbour(const Particles& ps, std::size_t i, double px, double py, double radius, F&& f) const {
-    const double r2max = radius * radius;
-    const int cx = cellX(px), cy = cellY(py);
-    const double* xs = ps.x.data();
-    const double* ys = ps.y.data();
-    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy) {
-      const int row = jy * nx_;
-      const int c0 = row + std::max(cx - 1, 0), c1 = row + std::min(cx + 1, nx_ - 1);
-      const std::uint32_t begin = cellStart_[static_cast<std::size_t>(c0)];
-      const std::uint32_t end = cellStart_[static_cast<std::size_t>(c1) + 1];
-      for (std::uint32_t j = begin; j < end; ++j) {
-        const double dx = xs[j] - px, dy = ys[j] - py;
-        const double r2 = dx * dx + dy * dy;
-        if (r2 < r2max && j != i) f(static_cast<std::size_t>(j), dx, dy, r2);
-      }
-    }
-  }
-
   // The index ranges of the 3x3 block of cells around (px, py): one per row of
   // cells (three cells of a row are contiguous in the sorted order). Returns the
   // number of rows (fewer at the domain border).
@@ -76,6 +55,23 @@ class NeighbourGrid {
       rows[count++] = {cellStart_[static_cast<std::size_t>(c0)], cellStart_[static_cast<std::size_t>(c1) + 1]};
     }
     return count;
+  }
+
+  // Calls f(j, dx, dy, r2) for every particle j != i within radius of (px, py),
+  // where (dx, dy) = x_j - (px, py). radius must not exceed the cell size.
+  template <class F>
+  void forEachNeighbour(const Particles& ps, std::size_t i, double px, double py, double radius, F&& f) const {
+    const double r2max = radius * radius;
+    const double* xs = ps.x.data();
+    const double* ys = ps.y.data();
+    IndexRange rows[3];
+    const int nrows = blockRows(px, py, rows);
+    for (int r = 0; r < nrows; ++r)
+      for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
+        const double dx = xs[j] - px, dy = ys[j] - py;
+        const double r2 = dx * dx + dy * dy;
+        if (r2 < r2max && j != i) f(static_cast<std::size_t>(j), dx, dy, r2);
+      }
   }
 
   // The same for a point that is not a particle (probes, interpolation).

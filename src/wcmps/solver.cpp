@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace wcmps {
 
@@ -79,7 +80,7 @@ void Solver::updateNeighbours() {
   // Radius: the cell size, r_e + dl, so that the lists still hold every pair at the
   // predicted positions (see neighbour_list.hpp).
   const double ratio = grid_.cellSize() / config_.spacing;
-  neighbours_.build(particles_, grid_, grid_.cellSize(), static_cast<std::size_t>(3.1416 * ratio * ratio) + 1);
+  neighbours_.build(particles_, grid_, grid_.cellSize(), static_cast<std::size_t>(std::numbers::pi * ratio * ratio) + 1);
 }
 
 void Solver::predict() {

@@ -5,8 +5,7 @@
 namespace wcmps {
 
 SolverState Solver::saveState() {
-  // A fresh sort puts the particles in the order a restored run starts from, and
-  // resets the sort schedule the same way in both runs.
+  // A fresh sort puts the particles in the order a restored run starts from.
   grid_.update(particles_);
   SolverState s;
   s.particles = particles_;

@@ -98,12 +98,22 @@ Vec2 normalAt(const std::vector<Vec2>& points, std::size_t i, double u) {
   return normal;
 }
 
-Nearest onSegment(const std::vector<Vec2>& points, std::size_t i, const Vec2& p) {
+// The point of segment i (points[i-1] .. points[i]) nearest to p, without the normal.
+struct Projection {
+  double u, distance;
+  Vec2 point;
+};
+Projection project(const std::vector<Vec2>& points, std::size_t i, const Vec2& p) {
   const Vec2& a = points[i - 1];
   const Vec2& b = points[i];
   const double u = segmentParameter(a, b, p);
   const Vec2 q = a + u * (b - a);
-  return {(p - q).norm(), q, normalAt(points, i, u)};
+  return {u, (p - q).norm(), q};
+}
+
+Nearest onSegment(const std::vector<Vec2>& points, std::size_t i, const Vec2& p) {
+  const Projection q = project(points, i, p);
+  return {q.distance, q.point, normalAt(points, i, q.u)};
 }
 
 Nearest nearest(const std::vector<Vec2>& points, const Vec2& p) {
@@ -111,16 +121,12 @@ Nearest nearest(const std::vector<Vec2>& points, const Vec2& p) {
   std::size_t bestSegment = 0;
   double bestU = 0.0;
   for (std::size_t i = 1; i < points.size(); ++i) {
-    const Vec2& a = points[i - 1];
-    const Vec2& b = points[i];
-    const double u = segmentParameter(a, b, p);
-    const Vec2 q = a + u * (b - a);
-    const double d = (p - q).norm();
-    if (d < best.distance - 1e-14) {
-      best.distance = d;
-      best.point = q;
+    const Projection q = project(points, i, p);
+    if (q.distance < best.distance - 1e-14) {
+      best.distance = q.distance;
+      best.point = q.point;
       bestSegment = i;
-      bestU = u;
+      bestU = q.u;
     }
   }
   if (bestSegment > 0) best.normal = normalAt(points, bestSegment, bestU);

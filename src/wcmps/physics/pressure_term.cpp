@@ -12,7 +12,7 @@ namespace wcmps {
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                                 const EquationOfState& eos, double beta) {
   const auto count = static_cast<long>(list.count());
-  const double n0 = k.density.n0, re = k.reDensity, inverseRe = 1.0 / re;
+  const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   double maxError = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : maxError)
   for (long il = 0; il < count; ++il) {
@@ -20,11 +20,7 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
     const Kind ki = ps.kind[i];
     if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
     double n = 0.0;
-    const double xi = ps.x[i], yi = ps.y[i], re2 = re * re;
-    for (const std::uint32_t j : list.of(i)) {
-      const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
-      if (r2 < re2) n += kernelWeightInside(r2, inverseRe);
-    }
+    list.forEachWithin(ps, i, re2, [&](std::size_t, double, double, double r2) { n += kernelWeightInside(r2, inverseRe); });
     ps.n[i] = n;
     const bool surface = isFreeSurface(n, n0, beta);
     ps.surface[i] = surface ? 1 : 0;
@@ -42,7 +38,7 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
                           PressureGradientForm form, Scratch& scratch) {
   const auto count = static_cast<long>(list.count());
-  const double re = k.reDensity, inverseRe = 1.0 / re;
+  const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double scale = -kDimensions / (k.density.n0 * rho0);
 
 #pragma omp parallel for schedule(static)
@@ -51,10 +47,8 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
     if (!ps.isFluid(i)) continue;
     double pMin = ps.p[i];
     double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
-    const double xi = ps.x[i], yi = ps.y[i], re2 = re * re;
-    for (const std::uint32_t j : list.of(i)) {
-      const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
-      if (r2 >= re2 || ps.kind[j] == Kind::Dummy) continue;
+    list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+      if (ps.kind[j] == Kind::Dummy) return;
       const double e = kernelWeightInside(r2, inverseRe) / r2;
       const double pj = ps.p[j];
       s1x += pj * dx * e;
@@ -62,7 +56,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       s0x += dx * e;
       s0y += dy * e;
       pMin = std::min(pMin, pj);
-    }
+    });
     // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
     const double pRef = form == PressureGradientForm::Minimum      ? pMin
                         : form == PressureGradientForm::Difference ? ps.p[i]

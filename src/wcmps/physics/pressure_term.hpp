@@ -16,7 +16,8 @@
 
 namespace wcmps {
 
-// n and p of fluid, wall and fixed-inlet particles; surface flags. Returns max |n/n0 - 1| over
+// n and p of fluid, wall, fixed-inlet and buffer particles (a buffer particle keeps
+// its prescribed pressure where that is higher); surface flags. Returns max |n/n0 - 1| over
 // fluid particles not on the free surface.
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                                 const EquationOfState& eos, double beta);

@@ -13,7 +13,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
                                  const ViscositySettings& s, Scratch& scratch) {
   const auto count = static_cast<long>(list.count());
   double nuMax = s.molecular;
-  const double scale = kDimensions / k.density.n0, inverseRe = 1.0 / k.reDensity;
+  const double scale = kDimensions / k.density.n0, inverseRe = 1.0 / k.reDensity, re2 = k.reDensity * k.reDensity;
 #pragma omp parallel for schedule(static) reduction(max : nuMax)
   for (long i = 0; i < count; ++i) {
     if (!ps.isFluid(static_cast<std::size_t>(i))) continue;
@@ -22,17 +22,14 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
       const auto ii = static_cast<std::size_t>(i);
       const double ui = ps.u[ii], vi = ps.v[ii];
       VelocityGradient g;
-      const double xi = ps.x[ii], yi = ps.y[ii], re2 = k.reDensity * k.reDensity;
-      for (const std::uint32_t j : list.of(ii)) {
-        const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
-        if (r2 >= re2) continue;
+      list.forEachWithin(ps, ii, re2, [&](std::size_t j, double dx, double dy, double r2) {
         const double f = kernelWeightInside(r2, inverseRe) / r2;
         const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
         g.dudx += du * dx * f;
         g.dudy += du * dy * f;
         g.dvdx += dv * dx * f;
         g.dvdy += dv * dy * f;
-      }
+      });
       g.dudx *= scale, g.dudy *= scale, g.dvdx *= scale, g.dvdy *= scale;
       nu += smagorinskyViscosity(g, s.smagorinsky, k.spacing);
     }
@@ -46,7 +43,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
                          const ViscositySettings& s, Scratch& scratch) {
   const auto count = static_cast<long>(list.count());
   const double scale = 2.0 * kDimensions / (k.laplacian.lambda * k.laplacian.n0);
-  const double re = k.reLaplacian, inverseRe = 1.0 / re, dl = k.spacing;
+  const double re = k.reLaplacian, re2 = re * re, inverseRe = 1.0 / re, dl = k.spacing;
   const bool wallLaw = s.wallLaw.enabled;
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
@@ -57,10 +54,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
     double wx = 0.0, wy = 0.0;  // wall and dummy neighbours (no slip)
     std::size_t nearestWall = ps.size();
     double nearestR2 = 2.25 * dl * dl;  // (1.5 dl)^2
-    const double xi = ps.x[i], yi = ps.y[i], re2 = re * re;
-    for (const std::uint32_t j : list.of(i)) {
-      const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
-      if (r2 >= re2) continue;
+    list.forEachWithin(ps, i, re2, [&](std::size_t j, double, double, double r2) {
       const Kind kj = ps.kind[j];
       const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
       const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
@@ -71,7 +65,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
         nearestR2 = r2;
         nearestWall = j;
       }
-    }
+    });
     double ax = scale * (fx + wx), ay = scale * (fy + wy);
     if (wallLaw && nearestWall < ps.size()) {
       const double nx = ps.nx[nearestWall], ny = ps.ny[nearestWall];
