@@ -144,6 +144,33 @@ def _plt():
     return plt
 
 
+def _grid(n, width, height):
+    """A figure of n panels, at most three to a row."""
+    plt = _plt()
+    cols = min(n, 3)
+    nrows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(nrows, cols, figsize=(width * cols, height * nrows), squeeze=False)
+    return plt, fig, axes
+
+
+def _save(plt, fig, axes, n, title, path):
+    """Blanks the unused panels, titles and writes the figure."""
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    fig.suptitle(title, fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _method_points(rows, method, x, key):
+    """(x, rmse, level) of one method's runs that have a positive value of key, by x."""
+    return sorted([(r[x], r[key], r["level"]) for r in rows
+                   if r["method"] == method and r.get(key) is not None and r.get(x) and r[key] > 0],
+                  key=lambda p: p[0])
+
+
 def _panels(rows, curve_info):
     out = []
     for curve in primary_curves(curve_info):
@@ -159,17 +186,12 @@ def plot_speed_accuracy(path, scene_name, rows, curve_info, note="", cost="wall_
     panels = _panels(rows, curve_info)
     if not panels:
         return None
-    plt = _plt()
     n = len(panels)
-    cols = min(n, 3)
-    nrows = (n + cols - 1) // cols
-    fig, axes = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.9 * nrows), squeeze=False)
+    plt, fig, axes = _grid(n, 4.6, 3.9)
     for ax, (curve, y, label) in zip(axes.flat, panels):
         info = curve_info[curve]
         for method in ("mps", "vof"):
-            pts = sorted([(r[cost], r[f"{y}.{curve}.rmse"], r["level"]) for r in rows
-                          if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None
-                          and r.get(cost) and r[f"{y}.{curve}.rmse"] > 0], key=lambda p: p[0])
+            pts = _method_points(rows, method, cost, f"{y}.{curve}.rmse")
             if not pts:
                 continue
             ax.plot([p[0] for p in pts], [p[1] for p in pts], label=METHOD_LABEL[method],
@@ -184,33 +206,22 @@ def plot_speed_accuracy(path, scene_name, rows, curve_info, note="", cost="wall_
         ax.set_title(f"{curve_label(curve, info)}\n{label}", fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
-    for ax in list(axes.flat)[n:]:
-        ax.axis("off")
-    fig.suptitle(f"{scene_name}: speed against accuracy (lower left is better){note}", fontsize=11)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(plt, fig, axes, n, f"{scene_name}: speed against accuracy (lower left is better){note}", path)
 
 
 def plot_convergence(path, scene_name, rows, curve_info, ords):
     curves = [c for c in primary_curves(curve_info) if yardsticks(rows, c, curve_info[c])]
     if not curves:
         return None
-    plt = _plt()
     n = len(curves)
-    cols = min(n, 3)
-    nrows = (n + cols - 1) // cols
-    fig, axes = plt.subplots(nrows, cols, figsize=(4.8 * cols, 4.0 * nrows), squeeze=False)
+    plt, fig, axes = _grid(n, 4.8, 4.0)
     styles = {"ref": "-", "other": "--", "self": ":"}
     ylab = {"ref": "ref", "other": "other's finest", "self": "next finer"}
     for ax, curve in zip(axes.flat, curves):
         info = curve_info[curve]
         for y, _ in yardsticks(rows, curve, info):
             for method in ("mps", "vof"):
-                pts = sorted([(r["spacing_m"], r[f"{y}.{curve}.rmse"]) for r in rows
-                              if r["method"] == method and r.get(f"{y}.{curve}.rmse") is not None
-                              and r[f"{y}.{curve}.rmse"] > 0], key=lambda p: p[0])
+                pts = _method_points(rows, method, "spacing_m", f"{y}.{curve}.rmse")
                 if not pts:
                     continue
                 o = observed_order([p[0] for p in pts], [p[1] for p in pts])
@@ -224,14 +235,8 @@ def plot_convergence(path, scene_name, rows, curve_info, ords):
         ax.set_title(curve_label(curve, info), fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
-    for ax in list(axes.flat)[n:]:
-        ax.axis("off")
-    fig.suptitle(f"{scene_name}: convergence (p = observed order, slope of log RMSE on log Δ)",
-                 fontsize=11)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(plt, fig, axes, n, f"{scene_name}: convergence (p = observed order, slope of log RMSE on log Δ)",
+                 path)
 
 
 def _rel(p):
