@@ -5,9 +5,10 @@ log law at the first particle row for U = 0.5 m/s: 0.0265 m/s), run with and wit
 u+ = u / u_tau against (1/kappa) ln(y+) + C+, with u_tau = sqrt(g S h) from the momentum
 balance of the uniform flow (not from the wall law itself).
 
-    /usr/bin/python3 -m study.wall_law_profile RUN_WITH RUN_WITHOUT
-(scripts/wall-law-profile runs both cases and calls this)."""
+    /usr/bin/python3 -m study.wall_law_profile RUN_WITH RUN_WITHOUT G_X
+(scripts/wall-law-profile runs both cases with gravity [G_X, -9.81] and calls this)."""
 import glob
+import json
 import math
 import sys
 
@@ -15,12 +16,11 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-NU, KAPPA, C_PLUS, DL, G = 1.0e-6, 0.41, 5.2, 0.01, 9.81
-SLOPE = 0.00706 / G
+NU, KAPPA, C_PLUS, G = 1.0e-6, 0.41, 5.2, 9.81
 X_RANGE, FRAMES = (1.0, 1.4), (60, 80)   # output every 0.1 s: 6-8 s
 
 
-def row_means(run):
+def row_means(run, dl):
     rows, tops = {}, []
     for f in sorted(glob.glob(f"{run}/particles_*.vtp")):
         if not FRAMES[0] <= int(f[-10:-4]) <= FRAMES[1]:
@@ -35,21 +35,24 @@ def row_means(run):
         fluid = (kind == 0) & (xy[:, 0] > X_RANGE[0]) & (xy[:, 0] < X_RANGE[1])
         tops.append(xy[fluid, 1].max())
         for row in range(1, 12):
-            sel = fluid & (np.abs(xy[:, 1] - row * DL) < DL / 2)
+            sel = fluid & (np.abs(xy[:, 1] - row * dl) < dl / 2)
             rows.setdefault(row, []).extend(u[sel].tolist())
     if not tops:
         sys.exit(f"wall_law_profile: {run}: no output frames in 6-8 s")
-    return {k: float(np.mean(v)) for k, v in rows.items() if v}, float(np.mean(tops)) + DL / 2
+    return {k: float(np.mean(v)) for k, v in rows.items() if v}, float(np.mean(tops)) + dl / 2
 
 
-def main(with_law, without_law):
+def main(with_law, without_law, g_x):
+    slope = g_x / G
     for label, run in (("wall_law = true", with_law), ("wall_law = false", without_law)):
-        u, depth = row_means(run)
-        u_tau = math.sqrt(G * SLOPE * depth)
+        with open(f"{run}/summary.json") as f:
+            dl = json.load(f)["spacing"]
+        u, depth = row_means(run, dl)
+        u_tau = math.sqrt(G * slope * depth)
         print(f"{label}: depth {depth:.4f} m, u_tau (momentum balance) {u_tau:.4f} m/s")
         print("  row   y+     u [m/s]  u+     log law  u+ - log law")
         for row in range(1, 6):
-            y_plus = row * DL * u_tau / NU
+            y_plus = row * dl * u_tau / NU
             u_plus = u[row] / u_tau
             law = math.log(y_plus) / KAPPA + C_PLUS
             print(f"  {row:3d} {y_plus:6.0f}   {u[row]:.4f}  {u_plus:5.2f}  {law:5.2f}    {u_plus - law:+.2f}")
@@ -57,6 +60,6 @@ def main(with_law, without_law):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) != 4:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1], sys.argv[2], float(sys.argv[3]))
