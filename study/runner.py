@@ -32,8 +32,7 @@ RUN_JSON = "run.json"
 FORMAT = 1     # bump when run.json's meaning changes: every cached run is redone
 
 # wcmps exit codes (README "The driver")
-MPS_RC = {0: "ok", 2: "bad_input", 3: "unstable", 4: "output_failure", 5: "storage_exhausted",
-          130: "interrupted"}
+MPS_RC = {0: "ok", 2: "bad_input", 3: "unstable", 4: "output_failure", 130: "interrupted"}
 
 _live = set()          # Popen objects of running children (killed on interrupt)
 _live_lock = threading.Lock()
@@ -359,6 +358,8 @@ def _run_mps(spec, run_dir, ctx):
         reason = "" if rc == 0 else message.strip()
         if rc == 0 and summ.get("status", "ok") != "ok":
             status, reason = summ["status"], "summary status " + summ["status"]
+        elif rc == 2 and summ.get("status") == "storage_exhausted":
+            status = "storage_exhausted"  # bad input found during the run: too small a pool
     elif rc < 0 or rc >= 128:
         sig = -rc if rc < 0 else rc - 128
         try:

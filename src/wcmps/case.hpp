@@ -135,6 +135,7 @@ struct CaseConfig {
   InletSpec inlet;
   OutletSpec outlet;
   long storageParticles = 0;  // size of the storage pool
+  std::string storageSource;  // "file:line:column: key 'storage.particles': ", for running out of it
   Box domain;  // particles leaving it make the run unstable
 
   [[nodiscard]] double reDensityMetres() const noexcept { return reDensity * spacing; }

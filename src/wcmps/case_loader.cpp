@@ -288,6 +288,7 @@ CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::v
     const bool open = c.inlet.type != InletType::None || c.outlet.type != OutletType::None;
     const long fallback = open ? std::max(2000L, static_cast<long>(0.5 * fluidEstimate)) : 0L;
     c.storageParticles = storage.integer("particles", 0, static_cast<long>(kMaxParticles), fallback);
+    c.storageSource = storage.locationOf("particles");
     if (c.inlet.type != InletType::None && c.storageParticles == 0)
       storage.fail("particles", "an inlet needs a storage pool to draw particles from");
     storage.finish();

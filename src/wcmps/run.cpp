@@ -132,7 +132,7 @@ int exitCode(RunStatus s) noexcept {
   switch (s) {
     case RunStatus::Ok: return 0;
     case RunStatus::Unstable: return 3;
-    case RunStatus::StorageExhausted: return 5;
+    case RunStatus::StorageExhausted: return 2;  // too small a storage.particles: bad input
     case RunStatus::Interrupted: return 130;
   }
   return 1;
@@ -231,8 +231,10 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
         break;
       }
     } catch (const StorageExhausted& e) {
+      // The pool's size is input: the message points at the key (or its table) that set it.
       result.status = RunStatus::StorageExhausted;
-      result.failure = e.what();
+      result.failure = c.storageSource + std::to_string(c.storageParticles) + " particles are too few: at step " +
+                       std::to_string(solver.steps() + 1) + " " + e.what();
       break;
     }
     if (solver.time() >= schedule.nextProbe - eps) {

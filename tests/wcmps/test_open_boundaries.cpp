@@ -116,7 +116,10 @@ TEST(OpenBoundaries, RunningOutOfStorageIsAClearError) {
   const auto out = test::scratchDir("storage-exhausted");
   const auto r = test::runDriver("run '" + test::sourcePath("mpsCases/channel.toml") + "' --out '" + out.string() +
                                  "' --set storage.particles=5 --end-time 0.5");
-  EXPECT_EQ(r.exitCode, 5) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.output;  // too small a pool is bad input, found during the run
   EXPECT_NE(r.output.find("storage pool is exhausted"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("storage.particles"), std::string::npos) << r.output;
+  // The override has no line in the file: the message names the file, the [storage]
+  // table's place and the key.
+  EXPECT_NE(r.output.find("channel.toml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("key 'storage.particles': 5 particles are too few"), std::string::npos) << r.output;
 }

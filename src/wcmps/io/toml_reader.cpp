@@ -33,6 +33,11 @@ void TableReader::fail(std::string_view key, std::string_view reason) const {
   throw CaseError(locate(file_, where, qualified(key), reason));
 }
 
+std::string TableReader::locationOf(std::string_view key) const {
+  const toml::node* node = table_->get(key);
+  return locate(file_, node ? node->source() : table_->source(), qualified(key), "");
+}
+
 bool TableReader::has(std::string_view key) const { return table_->contains(key); }
 
 const toml::node* TableReader::find(std::string_view key) {

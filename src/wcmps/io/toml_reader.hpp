@@ -53,6 +53,9 @@ class TableReader {
   void finish() const;
 
   [[noreturn]] void fail(std::string_view key, std::string_view reason) const;
+  // "file:line:column: key 'prefix.key': " of a key, or of its table when the key is
+  // absent (its default applies): for errors found after loading.
+  [[nodiscard]] std::string locationOf(std::string_view key) const;
   [[nodiscard]] std::string qualified(std::string_view key) const;
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
 
