@@ -1,7 +1,7 @@
 // The `wcmps` driver: run, check (and, with the scenes, geometry) a case file.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (file, key, line named; nothing
-// written), 3 unstable run, 4 output failure, 2 also for a storage pool found too small
-// during the run, 130 interrupted.
+// written; or a storage pool found too small during the run, its output so far kept),
+// 3 unstable run, 4 output failure, 130 interrupted.
 #include "wcmps/case_loader.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
