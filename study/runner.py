@@ -356,10 +356,12 @@ def _run_mps(spec, run_dir, ctx):
     elif rc in MPS_RC:
         status = MPS_RC[rc]
         reason = "" if rc == 0 else message.strip()
-        if rc == 0 and summ.get("status", "ok") != "ok":
-            status, reason = summ["status"], "summary status " + summ["status"]
-        elif rc == 2 and summ.get("status") == "storage_exhausted":
-            status = "storage_exhausted"  # bad input found during the run: too small a pool
+        # The run's own summary, where it wrote one, names the status more closely than
+        # the exit code (exit 2 is also a storage pool found too small during the run).
+        if summ.get("status", "ok") not in ("ok", status):
+            status = summ["status"]
+            if rc == 0:
+                reason = "summary status " + status
     elif rc < 0 or rc >= 128:
         sig = -rc if rc < 0 else rc - 128
         try:
