@@ -7,24 +7,30 @@ balance of the uniform flow (not from the wall law itself).
 
     /usr/bin/python3 -m study.wall_law_profile RUN_WITH RUN_WITHOUT G_X
 (scripts/wall-law-profile runs both cases with gravity [G_X, -9.81] and calls this)."""
-import glob
 import json
 import math
 import sys
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 NU, KAPPA, C_PLUS, G = 1.0e-6, 0.41, 5.2, 9.81
-X_RANGE, FRAMES = (1.0, 1.4), (60, 80)   # output every 0.1 s: 6-8 s
+X_RANGE, WINDOW = (1.0, 1.4), (6.0, 8.0)   # m, s
+
+
+def frames_in_window(run):
+    """The particle files of particles.pvd whose time lies in WINDOW."""
+    collection = ET.parse(f"{run}/particles.pvd").getroot()
+    eps = 1e-3  # a frame is written at the first step at or past its time (within a step)
+    return [f"{run}/{d.get('file')}" for d in collection.iter("DataSet")
+            if WINDOW[0] - eps <= float(d.get("timestep")) <= WINDOW[1] + eps]
 
 
 def row_means(run, dl):
     rows, tops = {}, []
-    for f in sorted(glob.glob(f"{run}/particles_*.vtp")):
-        if not FRAMES[0] <= int(f[-10:-4]) <= FRAMES[1]:
-            continue
+    for f in frames_in_window(run):
         r = vtk.vtkXMLPolyDataReader()
         r.SetFileName(f)
         r.Update()
@@ -38,7 +44,7 @@ def row_means(run, dl):
             sel = fluid & (np.abs(xy[:, 1] - row * dl) < dl / 2)
             rows.setdefault(row, []).extend(u[sel].tolist())
     if not tops:
-        sys.exit(f"wall_law_profile: {run}: no output frames in 6-8 s")
+        sys.exit(f"wall_law_profile: {run}: no output frames in {WINDOW[0]:g}-{WINDOW[1]:g} s")
     return {k: float(np.mean(v)) for k, v in rows.items() if v}, float(np.mean(tops)) + dl / 2
 
 
