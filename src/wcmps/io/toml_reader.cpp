@@ -27,15 +27,17 @@ std::string TableReader::qualified(std::string_view key) const {
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }
 
-void TableReader::fail(std::string_view key, std::string_view reason) const {
+const toml::source_region& TableReader::sourceOf(std::string_view key) const {
   const toml::node* node = key.empty() ? nullptr : table_->get(key);
-  const toml::source_region& where = node ? node->source() : table_->source();
-  throw CaseError(locate(file_, where, qualified(key), reason));
+  return node ? node->source() : table_->source();
+}
+
+void TableReader::fail(std::string_view key, std::string_view reason) const {
+  throw CaseError(locate(file_, sourceOf(key), qualified(key), reason));
 }
 
 std::string TableReader::locationOf(std::string_view key) const {
-  const toml::node* node = table_->get(key);
-  return locate(file_, node ? node->source() : table_->source(), qualified(key), "");
+  return locate(file_, sourceOf(key), qualified(key), "");
 }
 
 bool TableReader::has(std::string_view key) const { return table_->contains(key); }

@@ -61,6 +61,8 @@ class TableReader {
 
  private:
   const toml::node* find(std::string_view key);
+  // Where a key is written, or its table when it is absent.
+  [[nodiscard]] const toml::source_region& sourceOf(std::string_view key) const;
 
   const toml::table* table_;
   std::string file_;
