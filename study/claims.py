@@ -351,7 +351,7 @@ STAND_INS = [
     "(the WES crest is the lower nappe of a ventilated sharp-crested weir at H_d; USACE HDC "
     "111-16 gives |p| < 0.1 ρ g H_d there) over x/H_d = 0 … 1.",
     "**Curved bed**: the bed is the project's stand-in hump with the paper's dimensions "
-    "(SPEC §5), scored only on the paper's measured upstream depths 0.447 m (q = 0.1115) "
+    "(method §5), scored only on the paper's measured upstream depths 0.447 m (q = 0.1115) "
     "and 0.378 m (q = 0.0375) over the approach reach.",
     "**Ogee head–discharge**: q = C H^1.5 with C ≈ 2.18–2.22 at H/H_d = 1 (USACE/USBR); "
     "the energy head H_e is read at the upstream gauge.",

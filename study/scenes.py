@@ -1,5 +1,5 @@
 """Scenes of a paired study: the MPS case, the foam case, the lines file and what the
-hydraulics say the answer should be (SPEC §5).
+hydraulics say the answer should be (method §5).
 
 A scene `S` has mpsCases/S.toml, foamCases/S/Allrun and compare/lines/S.toml. Levels:
 Δl (MPS) and the cell size h (VOF) halve from level to level; `medium` is the case file's
@@ -18,9 +18,9 @@ LEVELS = {"xcoarse": 4.0, "coarse": 2.0, "medium": 1.0, "fine": 0.5, "xfine": 0.
 FOAM_LEVELS = ("coarse", "medium", "fine")   # what foamCases/<scene>/Allrun -mesh accepts
 G = 9.81
 
-# Ogee head-discharge: q = C H^1.5 with C = 2.18-2.22 m^0.5/s at H/H_d = 1 (SPEC §5).
+# Ogee head-discharge: q = C H^1.5 with C = 2.18-2.22 m^0.5/s at H/H_d = 1 (method §5).
 WES_C_DESIGN = (2.18, 2.22)
-# Curved bed: the paper's measured upstream depths (SPEC §5, Sivakumaran et al. 1983).
+# Curved bed: the paper's measured upstream depths (method §5, Sivakumaran et al. 1983).
 CURVED_BED_DEPTH = {"q1115": 0.447, "q0375": 0.378}
 
 
@@ -96,7 +96,7 @@ class Scene:
         return int(m.group(1)) / 100.0 if m else None
 
     def expectations(self):
-        """Scalar targets (SPEC §5) with how they are read from a run: a list of dicts."""
+        """Scalar targets (method §5) with how they are read from a run: a list of dicts."""
         out = []
         q = self.discharge
         if self.bed.get("type") == "wes_ogee" and q:

@@ -15,7 +15,7 @@ Classes (THRESHOLDS below, stated in the report):
   inaccurate  it finished, but the time-mean free surface differs from the default-parameter
               run at the same resolution by more than one spacing (RMSE), the outflow is off
               the inlet discharge by more than 10 % over the last quarter of the run, the MPS
-              density error at the end is above 5 % (SPEC asks c0 to keep it below 1 %), or the
+              density error at the end is above 5 % (method §3 asks c0 to keep it below 1 %), or the
               VOF water balance is off by more than 0.1 % of the throughflow;
   stable      neither.
 """

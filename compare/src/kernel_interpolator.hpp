@@ -1,5 +1,5 @@
 // Values of an MPS particle set at arbitrary points, with the solver's own kernel
-// W(r, r_e) = (1 - r/r_e)^3 (SPEC eq. 13) and Shepard normalisation:
+// W(r, r_e) = (1 - r/r_e)^3 (method eq. 13) and Shepard normalisation:
 //   phi(x) = sum_j W_j phi_j / sum_j W_j      over water particles (kinds 0, 3)
 // and the water fraction
 //   F(x) = min(1, sum_water W_j / max(n0 - sum_solid W_j, n0/10))

@@ -36,7 +36,7 @@ struct BedPressureLine {
   bool fluidOnLeft = true;                 // fluid lies left of the walking direction
   std::optional<std::pair<double, double>> xRange;
   Coordinate coordinate = Coordinate::X;   // X or S (arc length along the bed)
-  bool includeWall = true;                 // MPS: wall particles carry pressure (SPEC §4)
+  bool includeWall = true;                 // MPS: wall particles carry pressure (method §4)
   std::vector<ReferenceSpec> references;
 };
 
@@ -71,7 +71,7 @@ struct LinesConfig {
   std::filesystem::path file;
   std::string scene;
   std::optional<double> spacing;         // Δl [m]
-  double kernelRadius = 2.1;             // r_e / Δl (SPEC §2, number-density radius)
+  double kernelRadius = 2.1;             // r_e / Δl (method §2, number-density radius)
   std::optional<double> searchStep;      // [m] vertical step of the surface search
   std::optional<double> windowStart, windowEnd;
   std::vector<ProfileLine> profiles;

@@ -96,7 +96,7 @@ std::string metricsJson(const RunSummary& run, const std::vector<LineResult>& re
                   {"coordinate_unit", r.coordinateUnit}, {"csv", csvFileName(r)}};
     toml::table m;
     const bool mps = !r.method[kMps].empty(), vof = !r.method[kVof].empty(), ref = !r.reference.empty();
-    // With no experiment, VOF is the yardstick for MPS (the paired study of SPEC §6).
+    // With no experiment, VOF is the yardstick for MPS (the paired study of method §6).
     if (mps && vof) m.insert("mps_vs_vof", metricsTable(computeMetrics(r.method[kMps], r.method[kVof])));
     if (mps && ref) m.insert("mps_vs_reference", metricsTable(computeMetrics(r.method[kMps], r.reference)));
     if (vof && ref) m.insert("vof_vs_reference", metricsTable(computeMetrics(r.method[kVof], r.reference)));

@@ -1,5 +1,5 @@
 // One MPS output time as the comparison needs it: positions, kinds and the
-// fields sampled on lines. Kinds follow the solver (SPEC §4): 0 fluid, 1 wall,
+// fields sampled on lines. Kinds follow the solver (method §4): 0 fluid, 1 wall,
 // 2 dummy, 3 inflow buffer; 0 and 3 are water. Anything else (storage) is dropped
 // on reading: it has no physical values.
 #pragma once

@@ -42,7 +42,7 @@ struct Probe {
   Vec2 position{0.0, 0.0};
 };
 
-// Open boundaries, SPEC §4 (particle recycling). x runs downstream.
+// Open boundaries, method §4 (particle recycling). x runs downstream.
 enum class InletType { None, Buffer, Fixed };
 enum class InletMode { DepthVelocity, Discharge };
 enum class InletProfile { Uniform, Power };
@@ -80,7 +80,7 @@ struct Gauge {
 };
 
 // The OpenFOAM side of a scene with a [bed]: `wcmps geometry --blockmesh` writes the
-// mesh of the same bed (SPEC §6: one geometry feeds both methods).
+// mesh of the same bed (method §6: one geometry feeds both methods).
 struct MeshSpec {
   double cellSize = 0.0;   // m, the medium mesh
   double top = 0.0;        // y of the atmosphere patch

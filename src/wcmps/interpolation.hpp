@@ -1,7 +1,7 @@
 // Kernel interpolation at an arbitrary point with Shepard normalisation,
 //   phi(x) = sum_j phi_j W(|x - x_j|) / sum_j W(|x - x_j|),
 // with the MPS kernel (13) at the number-density radius. Pressure takes every
-// particle that carries one (fluid, wall, inflow buffer, fixed inlet; SPEC §4);
+// particle that carries one (fluid, wall, inflow buffer, fixed inlet; method §4);
 // velocity takes the moving fluid (fluid, inflow buffer) only, so a point near a
 // wall is not dragged to zero by the walls.
 #pragma once

@@ -1,4 +1,4 @@
-// MPS weight function, SPEC eq. (13) (Shakibaeinia & Jin 2010):
+// MPS weight function, method eq. (13) (Shakibaeinia & Jin 2010):
 //   W(r, r_e) = (1 - r/r_e)^3  for 0 <= r < r_e,  0 otherwise.
 // The lattice constants n0 (eq. 5 on a full lattice) and lambda (eq. 12) live in
 // lattice_constants.hpp.

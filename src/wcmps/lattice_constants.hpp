@@ -1,5 +1,5 @@
 // The reference constants of the MPS operators, evaluated on a full, regular
-// square lattice of spacing dl (SPEC §2, "as in MPS practice"):
+// square lattice of spacing dl (method §2, "as in MPS practice"):
 //   n0     = sum_{j != i} W(r_ij, r_e)                              eq. (5)
 //   lambda = sum_{j != i} r_ij^2 W(r_ij, r_e) / sum_{j != i} W       eq. (12)
 #pragma once

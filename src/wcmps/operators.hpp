@@ -1,4 +1,4 @@
-// MPS differential operators, SPEC §2, in their standard (phi_j - phi_i) form, for
+// MPS differential operators, method §2, in their standard (phi_j - phi_i) form, for
 // d = 2 space dimensions:
 //   number density  n_i        = sum W(r_ij)                                     (5)
 //   gradient        <grad phi> = d/n0 sum (phi_j - phi_i)/r^2 (r_j - r_i) W       (9)
@@ -16,7 +16,7 @@ namespace wcmps {
 inline constexpr double kDimensions = 2.0;
 
 // Which neighbours a sum takes: dummy particles fill the support of the number
-// density and the viscous term but carry no pressure (SPEC §4).
+// density and the viscous term but carry no pressure (method §4).
 enum class Neighbours { All, NoDummy };
 
 inline bool takes(Neighbours which, Kind k) noexcept {

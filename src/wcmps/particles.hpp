@@ -1,5 +1,5 @@
 // Particle store as a structure of arrays (DESIGN: flat arrays, sorted by cell).
-// Kinds follow SPEC §4: fluid; wall particles on the boundary (they take part in
+// Kinds follow method §4: fluid; wall particles on the boundary (they take part in
 // the pressure calculation); dummy particles behind them (they only fill the
 // kernel support); the open boundaries' inflow-buffer particles (move at the inlet
 // velocity with the inlet's hydrostatic pressure), fixed inlet particles (the

@@ -1,4 +1,4 @@
-// The [bed] and [mesh] tables of a case: a scene's bed curve (SPEC §5: the WES ogee
+// The [bed] and [mesh] tables of a case: a scene's bed curve (method §5: the WES ogee
 // crest or the curved-bed hump) from its parameters, shared by the MPS wall
 // generator (the bed becomes the first wall) and the blockMesh writer.
 #pragma once

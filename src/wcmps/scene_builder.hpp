@@ -1,4 +1,4 @@
-// Lays a validated case out as particles (SPEC §4, solid walls):
+// Lays a validated case out as particles (method §4, solid walls):
 //  - each wall polyline gets wall particles along it at spacing dl and dummy layers
 //    behind it, layer k at distance k dl along the normal, so the kernel support
 //    of a fluid particle next to the wall is filled; curved walls work the same

@@ -1,4 +1,4 @@
-// The fully explicit WC-MPS time step, SPEC §3 (eqs. 14-17, 20-22), and its
+// The fully explicit WC-MPS time step, method §3 (eqs. 14-17, 20-22), and its
 // control (21). step() reads as the algorithm:
 //   neighbours -> predict (viscosity + gravity) -> number density and pressure at
 //   the predicted positions -> correct (pressure gradient) -> open boundaries
@@ -82,7 +82,7 @@ class Solver {
   void numberDensityAndPressure(); // (5), (20), (22)
   std::optional<Instability> correct();  // (17) and the per-particle stability checks
   std::optional<Instability> checkWalls();
-  void applyBoundaries();          // inflow buffer, outflow, recycling (SPEC §4)
+  void applyBoundaries();          // inflow buffer, outflow, recycling (method §4)
   void chooseTimeStep();           // (21) and the viscous / acceleration bounds
 
   const CaseConfig& config_;

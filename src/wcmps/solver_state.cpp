@@ -1,5 +1,5 @@
 // Solver state for checkpoints (issue: checkpoint and restart). Kept apart from the
-// step so the algorithm in solver.cpp reads as SPEC §3.
+// step so the algorithm in solver.cpp reads as method §3.
 #include "wcmps/solver.hpp"
 
 namespace wcmps {

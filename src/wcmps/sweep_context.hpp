@@ -1,5 +1,5 @@
 // What every particle sweep of a time step needs: the particles, the neighbour
-// grid and the constants of the operators (SPEC §2).
+// grid and the constants of the operators (method §2).
 #pragma once
 
 #include "wcmps/lattice_constants.hpp"

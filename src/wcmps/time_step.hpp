@@ -1,4 +1,4 @@
-// Time-step control. SPEC eq. (21): dt <= C dl / c0 (C <= 1; 0.5 or less in the
+// Time-step control. method eq. (21): dt <= C dl / c0 (C <= 1; 0.5 or less in the
 // paper). [project] Also bounded by the viscous limit dt <= f_nu dl^2 / nu_max
 // (f_nu = 0.125) and the acceleration limit dt <= f_a sqrt(dl / a_max)
 // (f_a = 0.25), and by a user cap; the active bound is reported.

@@ -103,7 +103,7 @@ void writeMpsRun(const fs::path& dir, const Scene& s, const std::vector<double>&
       verts->InsertNextCell(1, &id);
       const bool water = p.kind == 0;
       vel->InsertNextTuple3(water ? s.u(p.x, p.y, t) : 0.0, water ? s.v(p.x, p.y, t) : 0.0, 0.0);
-      // Wall particles carry the pressure of the fluid above them (SPEC §4); dummies none.
+      // Wall particles carry the pressure of the fluid above them (method §4); dummies none.
       pres->InsertNextValue(p.kind == 2 ? 0.0 : s.p(p.x, p.y, t));
       nd->InsertNextValue(0.0);
       kind->InsertNextValue(p.kind);

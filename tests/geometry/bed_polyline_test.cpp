@@ -1,4 +1,4 @@
-// Bed polylines (SPEC §5, Geometry) as the MPS wall generator and the blockMesh writer
+// Bed polylines (method §5, Geometry) as the MPS wall generator and the blockMesh writer
 // take them: upstream to downstream, fluid on the left, every joint a vertex.
 #include "ogee_cases.hpp"
 #include "wcmps/geometry/hump.hpp"

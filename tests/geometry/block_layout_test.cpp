@@ -1,4 +1,4 @@
-// Block layouts of the scenes (SPEC §5): a conforming, closed, near-square multi-block
+// Block layouts of the scenes (method §5): a conforming, closed, near-square multi-block
 // topology whose bed sides are the bed polyline itself.
 #include "mesh_cases.hpp"
 

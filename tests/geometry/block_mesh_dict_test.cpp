@@ -1,4 +1,4 @@
-// The blockMeshDict text (SPEC §5): patches, counts, byte-for-byte reproducibility.
+// The blockMeshDict text (method §5): patches, counts, byte-for-byte reproducibility.
 #include "mesh_cases.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The written blockMeshDicts through OpenFOAM v1912 itself (SPEC §5): blockMesh must build
+// The written blockMeshDicts through OpenFOAM v1912 itself (method §5): blockMesh must build
 // each scene's mesh and checkMesh must pass it ("Mesh OK."), with the layout's cell count.
 #include "mesh_cases.hpp"
 

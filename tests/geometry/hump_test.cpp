@@ -1,4 +1,4 @@
-// The curved-bed stand-in (SPEC §5, Geometry, "Curved bed").
+// The curved-bed stand-in (method §5, Geometry, "Curved bed").
 #include "wcmps/geometry/hump.hpp"
 
 #include <gtest/gtest.h>

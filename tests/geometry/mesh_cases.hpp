@@ -1,4 +1,4 @@
-// Coarse blockMesh specs of the three SPEC §5 scenes for the tests: a few thousand cells
+// Coarse blockMesh specs of the three method §5 scenes for the tests: a few thousand cells
 // each, so blockMesh and checkMesh take seconds. The top of the domain is about 3 H_d
 // above the ogee crests (the upstream level is 0.75 to 1.5 H_d above them) and 0.5 m
 // above the hump's crest (the upstream level is 0.147 m above it at most).

@@ -1,4 +1,4 @@
-// The two ogee scenes of SPEC §5, Table 1, shared by the geometry tests.
+// The two ogee scenes of method §5, Table 1, shared by the geometry tests.
 #pragma once
 
 #include "wcmps/geometry/wes_ogee.hpp"

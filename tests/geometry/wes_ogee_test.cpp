@@ -1,4 +1,4 @@
-// The WES ogee bed (SPEC §5, Geometry): exact joints, continuity, the SPEC's numbers.
+// The WES ogee bed (method §5, Geometry): exact joints, continuity, the method page's numbers.
 #include "ogee_cases.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@ using J = WesOgee::Joint;
 struct Case {
   const char* name;
   WesOgeeParams params;
-  double specTangentX;  // SPEC §5, in H_d, rounded as printed there
+  double specTangentX;  // method §5, in H_d, rounded as printed there
   double specTangentY;  // downward, in H_d
 };
 
@@ -68,7 +68,7 @@ TEST_P(WesOgeeTest, TangentPointSolvesTheSlopeEquation) {
   EXPECT_NEAR(t.x(), xt, 1e-14);
   EXPECT_NEAR(t.y(), -0.5 * hd * std::pow(xt / hd, 1.85), 1e-14);
   EXPECT_NEAR(ogee.pieces()[J::kTangent - 1]->slope(t.x()), -m, 1e-12);
-  // The SPEC's rounded values: x to 3 decimals; y to 2 decimals at 60 degrees, and to
+  // The method page's rounded values: x to 3 decimals; y to 2 decimals at 60 degrees, and to
   // 3 at 45 degrees where the exact 0.59246 is printed as 0.593 (rounded up once more).
   EXPECT_NEAR(t.x() / hd, GetParam().specTangentX, 5e-4);
   EXPECT_NEAR(-t.y() / hd, GetParam().specTangentY, GetParam().params.chuteAngleDeg == 45.0 ? 1e-3 : 5e-3);
@@ -94,10 +94,10 @@ TEST_P(WesOgeeTest, ToeAndFloorsAreWhereTheFormulasPutThem) {
 }
 
 TEST_P(WesOgeeTest, ThreeRadiusCrestMatchesTheHandDerivation) {
-  // SPEC breakpoints.
+  // method-page breakpoints.
   EXPECT_NEAR(ogee.joint(J::kR2R1).x(), -0.175 * hd, 1e-15);
   EXPECT_NEAR(ogee.joint(J::kR3R2).x(), -0.276 * hd, 1e-15);
-  // Face top: x exactly -0.2818 H_d, y = -0.1359946 H_d, the SPEC's 0.136 rounded.
+  // Face top: x exactly -0.2818 H_d, y = -0.1359946 H_d, the method page's 0.136 rounded.
   const Vec2 top = ogee.joint(J::kFaceTop);
   EXPECT_NEAR(top.x(), -0.2818 * hd, 1e-14);
   const double c2y = -0.5 + 0.6 * std::sqrt(0.25 - 0.175 * 0.175);

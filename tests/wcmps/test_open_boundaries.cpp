@@ -1,4 +1,4 @@
-// Open boundaries (SPEC §4): particle recycling conserves the particle count
+// Open boundaries (method §4): particle recycling conserves the particle count
 // exactly; the steady channel (mpsCases/channel.toml) passes q through the buffer
 // inlet and out over the free overfall; the original variants (channel_fixed.toml)
 // measured beside it; running out of storage is a clear error.

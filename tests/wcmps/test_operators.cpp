@@ -1,6 +1,6 @@
 // The MPS operators (9)-(11) against polynomial fields, for particles with full
 // support: on a regular lattice the gradient of a linear field and the Laplacian
-// of a quadratic field are exact (SPEC §2); on a jittered lattice they stay within
+// of a quadratic field are exact (method §2); on a jittered lattice they stay within
 // the stated tolerances.
 #include "wcmps/lattice_constants.hpp"
 #include "wcmps/neighbours.hpp"

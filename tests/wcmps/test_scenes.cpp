@@ -1,4 +1,4 @@
-// The paper's scenes in mpsCases/ (SPEC §5): every case file checks; the particles
+// The paper's scenes in mpsCases/ (method §5): every case file checks; the particles
 // laid over the curved beds keep out of the walls and see a full kernel support on
 // the bed (n/n0 within 3 % of 1 at rest); a few hundred steps of each scene run.
 #include "test_support.hpp"

@@ -1,4 +1,4 @@
-// Inflow by particle recycling, SPEC §4, both of the paper's variants.
+// Inflow by particle recycling, method §4, both of the paper's variants.
 //
 // Rows: particles enter on rows y_k = bed + k dl, k = 1..N (N dl = the inlet depth).
 // Each row keeps the distance s_k that its newest particle has travelled; when

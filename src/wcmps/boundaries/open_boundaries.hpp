@@ -1,4 +1,4 @@
-// The open boundaries of a case together (SPEC §4): storage pool, inflow and
+// The open boundaries of a case together (method §4): storage pool, inflow and
 // outflow, with the bookkeeping summary.json reports (inflow_particles,
 // outflow_particles, q_in and q_out over the last quarter, storage_min).
 #pragma once

@@ -1,4 +1,4 @@
-// Outflow by particle recycling, SPEC §4, both of the paper's variants.
+// Outflow by particle recycling, method §4, both of the paper's variants.
 //  - Free (the improved variant): no outlet particles; a fluid particle that
 //    crosses the outlet plane x_out (or falls below sink_y, a falling nappe) goes
 //    back to storage, so the water leaves as the downstream hydraulics let it.

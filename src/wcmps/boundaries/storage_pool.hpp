@@ -1,4 +1,4 @@
-// The storage pool of particle recycling (Shibata & Koshizuka 2004; SPEC §4): a
+// The storage pool of particle recycling (Shibata & Koshizuka 2004; method §4): a
 // fixed set of particles of kind Storage with no physical values. Outflow returns
 // particles to it, inflow takes them from it, so the arrays never grow and inflow
 // and outflow counts need not match.

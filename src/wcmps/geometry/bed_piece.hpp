@@ -1,4 +1,4 @@
-// The smooth pieces a bed curve is made of (SPEC §5, Geometry): straight lines, circular
+// The smooth pieces a bed curve is made of (method §5, Geometry): straight lines, circular
 // arcs (the WES three-radius crest) and graphs y = f(x) (the WES power curve, the hump).
 // Each piece is parametrised by arc length s from its start, so that sampling it at a
 // maximum segment length is the same operation whatever the piece is, and its start and

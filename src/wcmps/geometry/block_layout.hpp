@@ -1,4 +1,4 @@
-// A 2D multi-block layout of a scene's fluid domain (SPEC §5, Geometry; the VOF side of
+// A 2D multi-block layout of a scene's fluid domain (method §5, Geometry; the VOF side of
 // the paired study): quadrilateral blocks over the bed, their curved edges and the named
 // boundary sides. Each bed type builds its own layout (BedCurve::blockLayout); the
 // blockMesh writer only extrudes it one cell in z and prints it, so the topology lives

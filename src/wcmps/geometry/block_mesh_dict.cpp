@@ -44,7 +44,7 @@ const char* const kBanner =
     "    object      blockMeshDict;\n"
     "}\n"
     "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n"
-    "// Written by wcmps::geometry::writeBlockMeshDict (SPEC 5, Geometry): regenerate, do not edit.\n\n"
+    "// Written by wcmps::geometry::writeBlockMeshDict (method §5, Geometry): regenerate, do not edit.\n\n"
     "// Coordinates are in metres. ('scale' is v1912's name for convertToMeters, which it\n"
     "// still reads but warns about.)\n"
     "scale 1;\n\n";

@@ -1,4 +1,4 @@
-// The OpenFOAM (v1912) system/blockMeshDict of a scene (SPEC §5, Geometry; the VOF side of
+// The OpenFOAM (v1912) system/blockMeshDict of a scene (method §5, Geometry; the VOF side of
 // the paired study): the bed's block layout extruded one cell thick in z, with patches
 // inlet (x = xMin, patch), outlet (x = xMax, patch), bed (wall), atmosphere (top, patch)
 // and frontAndBack (empty), so that interFoam runs the same 2D scene as the MPS solver.

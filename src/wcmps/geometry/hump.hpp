@@ -1,11 +1,11 @@
-// The curved-bed scene (SPEC §5, Geometry, "Curved bed"): a smooth asymmetric hump
+// The curved-bed scene (method §5, Geometry, "Curved bed"): a smooth asymmetric hump
 // z_b(x) = H exp(-(x/sigma)^2 / 2), sigma = 0.45 m upstream of the crest (x < 0) and
 // 0.24 m downstream, H = 0.30 m, over x in [-L_u, L_d] = [-2.10, 1.50] m; x downstream,
 // y upward, crest at (0, H). It is the project's stand-in for the 1983 bed, whose formula
 // is not public, and must be labelled so wherever results are shown.
 //
 // The floor is "y = 0 far away": the Gaussian tails are not cut off, so the ends lie a
-// little above 0 (5.6e-6 m at the inlet, 9.9e-10 m at the outlet with the SPEC values),
+// little above 0 (5.6e-6 m at the inlet, 9.9e-10 m at the outlet with the method page values),
 // which keeps the bed smooth everywhere instead of adding a slope break at a cut.
 //
 // Joints: [0] inlet end, [1] crest (position and slope continuous; the curvature changes

@@ -1,5 +1,5 @@
-// A 2D polyline: the common currency between the bed curves (SPEC §5), the MPS wall
-// generator (SPEC §4, solid walls) and the blockMesh writer.
+// A 2D polyline: the common currency between the bed curves (method §5), the MPS wall
+// generator (method §4, solid walls) and the blockMesh writer.
 #pragma once
 
 #include <Eigen/Core>

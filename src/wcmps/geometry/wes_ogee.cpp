@@ -6,7 +6,7 @@
 namespace wcmps::geometry {
 
 namespace {
-// USACE three-radius upstream crest, in units of H_d (SPEC §5).
+// USACE three-radius upstream crest, in units of H_d (method §5).
 constexpr double kR1 = 0.50, kR2 = 0.20, kR3 = 0.04;
 constexpr double kEndR1 = -0.175, kEndR2 = -0.276;
 // Downstream quadrant y_down / H_d = kPowerCoeff (x / H_d)^kPowerExp.

@@ -1,6 +1,6 @@
-// The WES standard ogee crest with its approach floor, chute and apron (SPEC §5,
+// The WES standard ogee crest with its approach floor, chute and apron (method §5,
 // Geometry; USACE Hydraulic Design Criteria 111-2/3). Apex at (0, 0), x downstream,
-// y UPWARD: the SPEC's downstream quadrant y/H_d = 0.5 (x/H_d)^1.85 (y downward) is
+// y UPWARD: the method page's downstream quadrant y/H_d = 0.5 (x/H_d)^1.85 (y downward) is
 // here y = -0.5 H_d (x/H_d)^1.85.
 //
 // From upstream to downstream (joint indices in brackets):
@@ -17,13 +17,13 @@
 //
 // The three circles are derived, not tabulated: R1's centre is (0, -R1) and each smaller
 // circle's centre lies on the common normal at the joint, so position and slope are
-// continuous at every crest joint. With the SPEC's x breakpoints the R3 circle's
+// continuous at every crest joint. With the method page's x breakpoints the R3 circle's
 // leftmost point falls at x = -0.105 - 0.8 * 0.171 - 0.04 = -0.2818 H_d exactly, as the
-// SPEC says; its height is y_f = -0.1359946 H_d, which the SPEC rounds to 0.136 H_d (a
+// the method page says; its height is y_f = -0.1359946 H_d, which the method page rounds to 0.136 H_d (a
 // difference of 5.4e-6 H_d).
 //
 // L_u and L_d are both measured from the crest apex ("lengths upstream and downstream of
-// the crest", SPEC §5), so the bed spans x in [-L_u, L_d] and the apron runs from the toe
+// the crest", method §5), so the bed spans x in [-L_u, L_d] and the apron runs from the toe
 // to x = L_d; L_d must lie downstream of the toe.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The block layout of the WES ogee scene (SPEC §5); see WesOgee::blockLayout.
+// The block layout of the WES ogee scene (method §5); see WesOgee::blockLayout.
 //
 //   G2 ---------- Ktop ----------- Ttop --------------------- Etop     y = yTop
 //   |     B1      /       B2        \            B3             |

@@ -1,4 +1,4 @@
-// Equation of state of WC-MPS, SPEC eq. (20) (Shakibaeinia & Jin 2010):
+// Equation of state of WC-MPS, method eq. (20) (Shakibaeinia & Jin 2010):
 //   p = k [ (n*/n0)^gamma - 1 ],  k = rho0 c0^2 / gamma,  gamma = 7.
 // c0 is the artificial speed of sound, at least 10 x the largest flow speed so
 // that density varies by less than 1 %.

@@ -1,4 +1,4 @@
-// Free-surface detection, SPEC eq. (22): a particle is on the free surface when
+// Free-surface detection, method eq. (22): a particle is on the free surface when
 // n*_i <= beta n0 (beta in (0, 1), typically 0.80-0.99); its pressure is zero.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The pressure half of the WC-MPS step, SPEC §3 steps 2-3:
+// The pressure half of the WC-MPS step, method §3 steps 2-3:
 //   n*_i from eq. (5) at the predicted positions, p_i from the equation of state
 //   (20), p_i = 0 on the free surface (22), then the pressure acceleration
 //   -(1/rho0) <grad p>_i of eq. (17) with the gradient (9).

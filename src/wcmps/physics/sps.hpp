@@ -1,5 +1,5 @@
 // Sub-particle-scale turbulence (Gotoh et al. 2001), Smagorinsky closure,
-// SPEC eqs. (3)-(4):
+// method eqs. (3)-(4):
 //   nu_t = (C_s Delta)^2 sqrt(2 S_ij S_ij),  S_ij = (du_i/dx_j + du_j/dx_i) / 2,
 // with Delta the particle spacing and the velocity gradient from eq. (9).
 #pragma once

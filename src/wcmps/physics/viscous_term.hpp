@@ -1,4 +1,4 @@
-// The viscous part of the prediction, SPEC eqs. (2)-(4), (11), (14):
+// The viscous part of the prediction, method eqs. (2)-(4), (11), (14):
 //   a_visc,i = (2d / (lambda n0)) sum_j nu_ij (u_j - u_i) W(r_ij, r_e,lap),
 // a Laplacian (11) with the pair viscosity nu_ij = (nu_i + nu_j)/2, where
 // nu = nu_molecular + nu_t and nu_t is the Smagorinsky SPS viscosity (3)-(4) from

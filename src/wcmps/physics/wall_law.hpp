@@ -1,4 +1,4 @@
-// Log-law wall function, SPEC eq. (23):
+// Log-law wall function, method eq. (23):
 //   u+ = (1/kappa) ln y+ + C+,   y+ = y u_tau / nu,   u+ = u / u_tau,
 // kappa = 0.41, C+ configurable (5.2 by default; the seed prints 0.5, a typo for the
 // smooth-wall 5.0-5.5). For a fluid particle next to a wall, u_tau is solved from the
