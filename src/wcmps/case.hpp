@@ -23,6 +23,25 @@ enum class PressureGradientForm {
   Symmetric,   // p_i + p_j in place of p_j - p_i: pairwise antisymmetric, conserves momentum
 };
 
+// Where the particles sit relative to the geometry (method §4, solid walls).
+//  Geometry: each particle stands for a dl x dl cell, so the walls are cells too: the
+//    first wall layer lies dl/2 behind the wall line, fluid starts dl/2 in front of it,
+//    blocks are filled with cell centres and inlet rows sit at bed + (k - 1/2) dl. The
+//    fluid's boundary is then the geometric wall.
+//  BedLine: the paper's layout, wall particles on the line and fluid from dl in front
+//    of it; the fluid's boundary is dl/2 above the geometric wall.
+enum class WallLayout { Geometry, BedLine };
+
+// The pressure a wall particle carries into the fluid's pressure gradient.
+//  Eos: its own number density through the equation of state (20), as the fluid's.
+//  Extrapolated: the kernel mean of its fluid neighbours' pressure plus the hydrostatic
+//    difference, p_w = sum_f (p_f + rho0 g.(r_w - r_f)) W_wf / sum_f W_wf (static walls,
+//    in the spirit of Adami, Hu & Adams 2012); 0 with no fluid neighbour.
+enum class WallPressure { Eos, Extrapolated };
+
+// The paper's scheme and the project's default, as presets of the keys above.
+enum class Scheme { Default, Paper };
+
 struct WallSpec {
   std::string name;
   std::vector<Vec2> points;
@@ -53,7 +72,8 @@ struct InletSpec {
   InletMode mode = InletMode::DepthVelocity;
   InletProfile profile = InletProfile::Uniform;
   double x = 0.0;         // inner edge: particles downstream of it are fluid
-  double bed = 0.0;       // y of the bed at the inlet; rows at bed + k dl
+  double bed = 0.0;       // y of the bed at the inlet; rows at bed + (k - rowShift) dl
+  double rowShift = 0.0;  // CaseConfig::cellShift(): rows and columns on cell centres
   double depth = 0.0;     // m (initial depth in discharge mode)
   double velocity = 0.0;  // m/s, depth-and-velocity mode (mean over the depth)
   double discharge = 0.0; // m^2/s, discharge mode
@@ -70,6 +90,7 @@ struct OutletSpec {
   double sinkY = -INFINITY;  // free: particles below this also leave (a falling nappe)
   double bed = 0.0;     // depth: y of the bed at the outlet
   double depth = 0.0;   // depth: the prescribed outlet depth
+  double rowShift = 0.0;  // CaseConfig::cellShift(): rows on bed + (k - rowShift) dl
 };
 
 // A free-surface elevation gauge: the top of the fluid at station x, in probes.csv
@@ -113,6 +134,9 @@ struct CaseConfig {
   // energy and the plain Difference form blows up (mpsCases/README.md, measured).
   PressureGradientForm gradientForm = PressureGradientForm::Symmetric;
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e
+  Scheme scheme = Scheme::Default;
+  WallLayout wallLayout = WallLayout::Geometry;
+  WallPressure wallPressure = WallPressure::Eos;
 
   // equation of state (c0 resolved from c0 or u_max x ratio)
   EquationOfState eos;
@@ -139,6 +163,9 @@ struct CaseConfig {
   Box domain;  // particles leaving it make the run unstable
 
   [[nodiscard]] double reDensityMetres() const noexcept { return reDensity * spacing; }
+  // How far (in spacings) the first wall layer lies behind a wall line, and the fluid
+  // lattice is shifted off the lattice nodes: 1/2 for the Geometry layout, 0 for BedLine.
+  [[nodiscard]] double cellShift() const noexcept { return wallLayout == WallLayout::Geometry ? 0.5 : 0.0; }
   [[nodiscard]] double reLaplacianMetres() const noexcept { return reLaplacian * spacing; }
 };
 

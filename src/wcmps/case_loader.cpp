@@ -52,6 +52,16 @@ void readMps(TableReader t, CaseConfig& c) {
     if (value > 10.0) t.fail(key, "r_e above 10 spacings is not a sensible MPS radius");
   }
   c.beta = t.openInterval("beta", 0.0, 1.0, 0.97);
+  // The scheme is a preset: it chooses the defaults of the keys below, each of which
+  // may still be set on its own.
+  c.scheme = t.string("scheme", "default", {"default", "paper"}) == "paper" ? Scheme::Paper : Scheme::Default;
+  const bool paper = c.scheme == Scheme::Paper;
+  c.wallLayout = t.string("wall_layout", paper ? "bed_line" : "geometry", {"geometry", "bed_line"}) == "bed_line"
+                     ? WallLayout::BedLine
+                     : WallLayout::Geometry;
+  c.wallPressure = t.string("wall_pressure", paper ? "eos" : "eos", {"eos", "extrapolated"}) == "extrapolated"
+                       ? WallPressure::Extrapolated
+                       : WallPressure::Eos;
   const std::string form = t.string("pressure_gradient", "symmetric", {"symmetric", "min", "difference"});
   c.gradientForm = form == "min"        ? PressureGradientForm::Minimum
                    : form == "symmetric" ? PressureGradientForm::Symmetric
@@ -276,6 +286,7 @@ CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::v
   if (c.fluid.empty()) top.fail("fluid", "at least one [[fluid]] block is required");
   readInlet(top.table("inlet"), c);
   readOutlet(top.table("outlet"), c);
+  c.inlet.rowShift = c.outlet.rowShift = c.cellShift();
   // The outlet wall stands three outlet depths high, whatever the other walls do.
   if (c.outlet.type == OutletType::Depth) {
     c.walls.push_back(outletWall(c.outlet, c.outlet.bed + 3.0 * c.outlet.depth));

@@ -62,18 +62,21 @@ double fluidSideDistance(const std::vector<WallSpec>& walls, const Vec2& p) {
 }
 
 void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int dummyLayers,
-                      const std::vector<WallSpec>& allWalls) {
+                      const std::vector<WallSpec>& allWalls, double shift) {
   const geometry::Polyline line = asPolyline(wall);
   const double toSolid = wall.fluidOnLeft ? -1.0 : 1.0;  // offset sign towards the solid
   OccupancyGrid taken = occupancyOf(ps, spacing);
   for (int layer = 0; layer <= dummyLayers; ++layer) {
-    const double depth = layer * spacing;
+    // Layer k lies (k + shift) dl behind the line, sampled at the same phase, so that
+    // along a straight wall that starts on a lattice node each particle sits at the
+    // centre of its solid cell (shift 1/2) or on the node (shift 0).
+    const double depth = (layer + shift) * spacing;
     const geometry::Polyline offsetLine = line.offset(toSolid * depth);
-    for (const Vec2& q : offsetLine.resample(spacing)) {
+    for (const Vec2& q : offsetLine.resample(spacing, shift)) {
       // Folded offsets (behind convex corners) come closer to the wall than the layer depth.
-      if (layer > 0 && line.distance(q) < depth - 0.4 * spacing) continue;
+      if (line.distance(q) < depth - 0.4 * spacing) continue;
       // Behind another wall's fluid side would put solid inside the fluid.
-      if (layer > 0 && fluidSideDistance(allWalls, q) > 0.4 * spacing) continue;
+      if (fluidSideDistance(allWalls, q) > 0.4 * spacing) continue;
       if (taken.near(q, kMinSpacing * spacing)) continue;
       taken.insert(q);
       ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, q);
@@ -110,7 +113,7 @@ bool insideBlock(const FluidBlock& b, const Vec2& q) {
 }  // namespace
 
 void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) {
-  const double dl = c.spacing;
+  const double dl = c.spacing, shift = c.cellShift();
   OccupancyGrid taken = occupancyOf(ps, dl);
   const std::size_t first = ps.size();
   auto place = [&](const Vec2& q) {
@@ -118,27 +121,35 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
     ps.add(Kind::Fluid, q, block.velocity);
   };
   // Over a bed that is not on the lattice (clip_to_walls), the first rows follow the
-  // walls: offset curves at k dl resampled at dl, so a fluid particle on a curved bed
-  // sees the same neighbourhood as on a flat one. The lattice fills the rest.
+  // walls: offset curves at (k - shift) dl resampled at dl, so a fluid particle on a
+  // curved bed sees the same neighbourhood as on a flat one. The lattice fills the rest.
   const int fittedLayers = block.clipToWalls ? 2 : 0;
   for (int layer = 1; layer <= fittedLayers; ++layer)
     for (const auto& w : c.walls) {
-      const geometry::Polyline line = asPolyline(w).offset((w.fluidOnLeft ? 1.0 : -1.0) * layer * dl);
-      for (const Vec2& q : line.resample(dl)) {
+      const double depth = (layer - shift) * dl;
+      const geometry::Polyline line = asPolyline(w).offset((w.fluidOnLeft ? 1.0 : -1.0) * depth);
+      for (const Vec2& q : line.resample(dl, shift)) {
         if (!insideBlock(block, q)) continue;
-        if (fluidSideDistance(c.walls, q) < (layer - 0.25) * dl) continue;  // folded offset or another wall
+        if (fluidSideDistance(c.walls, q) < depth - 0.25 * dl) continue;  // folded offset or another wall
         if (taken.near(q, kMinWallGap * dl)) continue;
         place(q);
       }
     }
-  const double minDistance = (fittedLayers > 0 ? fittedLayers + kMinWallGap : kMinWallGap) * dl;
-  const auto firstIndex = [&](double lo, double origin) { return static_cast<long>(std::ceil((lo - origin) / dl - 1e-9)); };
-  const auto lastIndex = [&](double hi, double origin) { return static_cast<long>(std::floor((hi - origin) / dl + 1e-9)); };
-  const long i0 = firstIndex(block.min.x(), c.latticeOrigin.x()), i1 = lastIndex(block.max.x(), c.latticeOrigin.x());
-  const long j0 = firstIndex(block.min.y(), c.latticeOrigin.y()), j1 = lastIndex(block.max.y(), c.latticeOrigin.y());
+  // The lattice: nodes (shift 0) or cell centres (shift 1/2) of the case's lattice,
+  // those whose cell lies inside the block, and far enough from every wall: a spacing
+  // less the gap kMinWallGap keeps past the fitted rows, or the half cell alone.
+  const double minDistance = fittedLayers > 0 ? (fittedLayers - shift + kMinWallGap) * dl
+                             : shift > 0.0    ? (shift - 1e-6) * dl
+                                              : kMinWallGap * dl;
+  const Vec2 origin = c.latticeOrigin + Vec2::Constant(shift * dl);
+  const Vec2 lo = block.min + Vec2::Constant(shift * dl), hi = block.max - Vec2::Constant(shift * dl);
+  const auto firstIndex = [&](double v, double o) { return static_cast<long>(std::ceil((v - o) / dl - 1e-9)); };
+  const auto lastIndex = [&](double v, double o) { return static_cast<long>(std::floor((v - o) / dl + 1e-9)); };
+  const long i0 = firstIndex(lo.x(), origin.x()), i1 = lastIndex(hi.x(), origin.x());
+  const long j0 = firstIndex(lo.y(), origin.y()), j1 = lastIndex(hi.y(), origin.y());
   for (long j = j0; j <= j1; ++j)
     for (long i = i0; i <= i1; ++i) {
-      const Vec2 q = c.latticeOrigin + dl * Vec2(static_cast<double>(i), static_cast<double>(j));
+      const Vec2 q = origin + dl * Vec2(static_cast<double>(i), static_cast<double>(j));
       if (fluidSideDistance(c.walls, q) < minDistance) continue;
       if (taken.near(q, kMinWallGap * dl)) continue;
       place(q);
@@ -147,7 +158,7 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
   // Hydrostatic start: squeeze each column towards its bed (the block's floor, or
   // the scene's bed under it), the surface half a spacing above the top row.
   const HydrostaticCompression squeeze(c);
-  const double surface = c.latticeOrigin.y() + (static_cast<double>(j1) + 0.5) * dl;
+  const double surface = origin.y() + (static_cast<double>(j1) + 0.5) * dl;
   for (std::size_t i = first; i < ps.size(); ++i) {
     double bed = block.min.y();
     if (c.bed && ps.x[i] >= c.bed->xMin() && ps.x[i] <= c.bed->xMax()) bed = std::max(bed, c.bed->bedHeight(ps.x[i]));
@@ -157,7 +168,7 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
 
 Particles buildParticles(const CaseConfig& c) {
   Particles ps;
-  for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, c.walls);
+  for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, c.walls, c.cellShift());
   for (const auto& b : c.fluid) addFluidBlock(ps, b, c);
   OpenBoundaries(c).addInitialParticles(ps);
   return ps;

@@ -1,6 +1,7 @@
 #include "wcmps/solver.hpp"
 
 #include "wcmps/physics/pressure_term.hpp"
+#include "wcmps/physics/wall_pressure.hpp"
 #include "wcmps/scene_builder.hpp"
 
 #include <omp.h>
@@ -45,7 +46,7 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       // predicted positions (moved < dl/2 in a step) still find every neighbour.
       grid_(config.domain, std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
       constants_(operatorConstants(config)),
-      viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw},
+      viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw, config.cellShift() * config.spacing},
       boundaries_(config),
       wallDistance_(config.walls) {
   scratch_.resize(particles_.size());
@@ -106,6 +107,8 @@ void Solver::predict() {
 void Solver::numberDensityAndPressure() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::NumberDensity)]);
   maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta);
+  if (config_.wallPressure == WallPressure::Extrapolated)
+    extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative);
   runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
 }
 
@@ -159,7 +162,7 @@ std::optional<Instability> Solver::checkWalls() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::WallCheck)]);
   const Particles& ps = particles_;
   const auto count = static_cast<long>(grid_.activeCount());
-  const double limit = -config_.spacing;  // beyond the first dummy layer
+  const double limit = -(1.0 + config_.cellShift()) * config_.spacing;  // beyond the first dummy layer
   long firstBad = std::numeric_limits<long>::max();
 #pragma omp parallel for schedule(static) reduction(min : firstBad)
   for (long il = 0; il < count; ++il) {

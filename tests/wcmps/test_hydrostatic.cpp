@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -32,10 +33,25 @@ TEST(Hydrostatic, SettlesToRhoGH) {
   const CaseConfig c = loadCase(test::sourcePath("mpsCases/hydrostatic.toml"), {"time.end_time = 3.0"});
   Particles initial = buildParticles(c);
   const std::size_t fluidCount = initial.count(Kind::Fluid);
-  double top = -1e9;
-  for (std::size_t i = 0; i < initial.size(); ++i)
-    if (initial.isFluid(i)) top = std::max(top, initial.y[i]);
-  const double surface = top + 0.5 * c.spacing;
+  // The surface the pressure is measured against: the time-mean top of the interior
+  // columns (x = 0.2 ... 0.8 m) + dl/2 over the sampling window. The top row settles
+  // lower than it starts (measured 7.5 mm, 0.37 dl, in the first second at dl = 0.02):
+  // the free-surface row has p = 0 and packs closer to the row below.
+  auto surfaceOf = [&](const Particles& ps) {
+    const int columns = static_cast<int>(std::lround(0.6 / c.spacing));
+    std::vector<double> tops(static_cast<std::size_t>(columns), -1e9);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (!ps.isFluid(i) || ps.x[i] < 0.2 || ps.x[i] >= 0.8) continue;
+      auto& t = tops[std::min(static_cast<std::size_t>((ps.x[i] - 0.2) / c.spacing), tops.size() - 1)];
+      t = std::max(t, ps.y[i]);
+    }
+    double sum = 0.0;
+    int counted = 0;
+    for (const double t : tops)
+      if (t > -1e8) sum += t, ++counted;
+    return sum / counted + 0.5 * c.spacing;
+  };
+  double surfaceSum = 0.0;
 
   Solver solver(c, std::move(initial));
   const double settle = 2.0, sampleEvery = 0.005;
@@ -57,12 +73,15 @@ TEST(Hydrostatic, SettlesToRhoGH) {
           const Vec2 point(0.1 + 0.1 * m, c.probes[k].position.y());
           sum[k] += interpolateAt(solver.particles(), solver.grid(), point, solver.constants().reDensity).p / kLinePoints;
         }
+      surfaceSum += surfaceOf(solver.particles());
       ++samples;
       (solver.time() < 0.5 * (settle + c.endTime) ? energyEarly : energyLate) += kineticEnergy(solver.particles());
       nextSample += sampleEvery;
     }
   }
   ASSERT_GT(samples, 100);
+  const double surface = surfaceSum / samples;
+  std::printf("[ surface ] %.4f m (time mean of the interior columns' top + dl/2)\n", surface);
   std::vector<double> means(c.probes.size());
   for (std::size_t k = 0; k < c.probes.size(); ++k) {
     const double expected = c.density * 9.81 * (surface - c.probes[k].position.y());

@@ -148,14 +148,26 @@ bool bitIdentical(const Particles& a, const Particles& b) {
          same(a.id, b.id) && same(a.kind, b.kind) && same(a.surface, b.surface);
 }
 
-const std::vector<std::string> kDamBreak{"particles.spacing=0.05"};
+// The paper's scheme (walls on the bed line, EOS wall pressure): its references were
+// written before the scheme became a preset, so these tests also pin that the preset
+// reproduces it.
+const std::vector<std::string> kDamBreak{"particles.spacing=0.05", "mps.scheme=\"paper\""};
+// The project's default scheme (walls at the geometry).
+const std::vector<std::string> kDamBreakDefault{"particles.spacing=0.05"};
 
 }  // namespace
 
 // Dam break at dl = 0.05 m (800 fluid particles), 500 steps, default gradient form.
 TEST(Regression, DamBreakMatchesReference) {
   const Particles ps = runSteps("mpsCases/damBreak.toml", kDamBreak, 500, 2);
-  checkAgainstReference("dam_break_dl005_500", "mpsCases/damBreak.toml, particles.spacing=0.05, 500 steps", ps, Tolerance{});
+  checkAgainstReference("dam_break_dl005_500", "mpsCases/damBreak.toml, particles.spacing=0.05, scheme paper, 500 steps", ps,
+                        Tolerance{});
+}
+
+TEST(Regression, DamBreakDefaultSchemeMatchesReference) {
+  const Particles ps = runSteps("mpsCases/damBreak.toml", kDamBreakDefault, 500, 2);
+  checkAgainstReference("dam_break_dl005_500_default", "mpsCases/damBreak.toml, particles.spacing=0.05, scheme default, 500 steps",
+                        ps, Tolerance{});
 }
 
 // The other two pressure-gradient forms, 200 steps each.
@@ -172,9 +184,13 @@ TEST(Regression, DamBreakMinimumAndDifferenceFormsMatchReference) {
 
 // Open channel: inflow buffer (storage particles taken), free outflow, the wall law.
 TEST(Regression, ChannelWithWallLawMatchesReference) {
-  const Particles ps = runSteps("mpsCases/channel.toml", {"particles.spacing=0.02", "turbulence.wall_law=true"}, 500, 2);
-  checkAgainstReference("channel_dl002_walllaw_500", "mpsCases/channel.toml, particles.spacing=0.02, wall_law, 500 steps", ps,
-                        Tolerance{});
+  const Particles ps =
+      runSteps("mpsCases/channel.toml", {"particles.spacing=0.02", "turbulence.wall_law=true", "mps.scheme=\"paper\""}, 500, 2);
+  checkAgainstReference("channel_dl002_walllaw_500", "mpsCases/channel.toml, particles.spacing=0.02, wall_law, scheme paper, 500 steps",
+                        ps, Tolerance{});
+  const Particles geo = runSteps("mpsCases/channel.toml", {"particles.spacing=0.02", "turbulence.wall_law=true"}, 500, 2);
+  checkAgainstReference("channel_dl002_walllaw_500_default",
+                        "mpsCases/channel.toml, particles.spacing=0.02, wall_law, scheme default, 500 steps", geo, Tolerance{});
 }
 
 // Same thread count, same bits: two runs of the dam break on 2 threads.

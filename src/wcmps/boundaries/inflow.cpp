@@ -22,7 +22,9 @@ double Inflow::rowVelocity(int row) const {
   return discharge / (sum * spacing_) * std::pow(row / rows, 1.0 / spec_.powerExponent);
 }
 
-int Inflow::rowOf(double y) const noexcept { return static_cast<int>(std::lround((y - spec_.bed) / spacing_)); }
+int Inflow::rowOf(double y) const noexcept {
+  return static_cast<int>(std::lround((y - spec_.bed) / spacing_ + spec_.rowShift));
+}
 
 double Inflow::bufferPressure(int row) const noexcept {
   // The top row is the free surface (p = 0), as eq. (22) makes it for the fluid;
@@ -36,7 +38,8 @@ void Inflow::addInitialParticles(Particles& ps) const {
   for (int k = 1; k <= rows_; ++k) {
     const Vec2 velocity(rowVelocity(k), 0.0);
     for (int j = 1; j <= spec_.layers; ++j) {
-      ps.add(buffer ? Kind::InflowBuffer : Kind::InflowFixed, Vec2(spec_.x - j * spacing_, rowY(k)), velocity);
+      ps.add(buffer ? Kind::InflowBuffer : Kind::InflowFixed, Vec2(spec_.x - (j - spec_.rowShift) * spacing_, rowY(k)),
+             velocity);
       if (buffer) ps.p.back() = bufferPressure(k);
     }
   }
@@ -48,7 +51,7 @@ void Inflow::measureRowGaps(const Particles& ps) {
   rowGap_.assign(travelled_.size(), INFINITY);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != Kind::Fluid) continue;
-    const double dx = ps.x[i] - spec_.x;
+    const double dx = ps.x[i] - (spec_.x + spec_.rowShift * spacing_);
     if (dx < -2.0 * spacing_ || dx > 2.0 * spacing_) continue;
     const int row = rowOf(ps.y[i]);
     for (int k = std::max(1, row - 2); k <= std::min(maxRows_, row + 2); ++k) {
@@ -64,7 +67,9 @@ void Inflow::updateDepth(const Particles& ps, double dt) {
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.kind[i] == Kind::Fluid && std::abs(ps.x[i] - gaugeX) < spacing_) top = std::max(top, ps.y[i]);
   if (!std::isfinite(top)) return;  // nothing there yet
-  const double measured = std::max(spacing_, top - spec_.bed);
+  // The surface is half a spacing above the top particle; its row k has its top at
+  // bed + (k + 1/2 - rowShift) dl.
+  const double measured = std::max(spacing_, top - spec_.bed + spec_.rowShift * spacing_);
   depth_ += std::min(1.0, dt / spec_.depthRelaxation) * (measured - depth_);
   rows_ = std::clamp(static_cast<int>(std::lround(depth_ / spacing_)), 1, maxRows_);
 }
@@ -75,6 +80,7 @@ long Inflow::apply(Particles& ps, StoragePool& pool, double dt) {
   if (buffer && spec_.mode == InletMode::Discharge) updateDepth(ps, dt);
 
   const double edge = buffer ? spec_.x - spec_.layers * spacing_ : spec_.x;
+  const double insertX = edge + spec_.rowShift * spacing_;  // the first column's centre
   if (buffer) {
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (ps.kind[i] == Kind::Fluid && ps.x[i] < spec_.x - 0.5 * spacing_ &&
@@ -125,7 +131,7 @@ long Inflow::apply(Particles& ps, StoragePool& pool, double dt) {
       }
       s -= spacing_;
       if (!buffer) rowGap_[static_cast<std::size_t>(k)] = 0.0;
-      const std::size_t i = pool.take(ps, newKind, Vec2(edge + s, rowY(k)), Vec2(u, 0.0));
+      const std::size_t i = pool.take(ps, newKind, Vec2(insertX + s, rowY(k)), Vec2(u, 0.0));
       if (buffer) ps.p[i] = bufferPressure(k);
       if (!buffer) ++entered;
     }

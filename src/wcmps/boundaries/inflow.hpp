@@ -59,7 +59,7 @@ class Inflow {
   [[nodiscard]] long heldBack() const noexcept { return heldBack_; }
 
  private:
-  [[nodiscard]] double rowY(int row) const noexcept { return spec_.bed + row * spacing_; }
+  [[nodiscard]] double rowY(int row) const noexcept { return spec_.bed + (row - spec_.rowShift) * spacing_; }
   [[nodiscard]] int rowOf(double y) const noexcept;
   [[nodiscard]] double bufferPressure(int row) const noexcept;
   void updateDepth(const Particles& ps, double dt);

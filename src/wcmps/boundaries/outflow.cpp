@@ -24,10 +24,10 @@ long Outflow::apply(Particles& ps, std::size_t activeCount, StoragePool& pool) {
     return left;
   }
   // Depth variant: next to the outlet wall (within two spacings of it) a particle
-  // that rises above the prescribed depth's top row (rows on bed + k dl, N dl deep)
+  // that rises above the prescribed depth's top row (rows on bed + (k - shift) dl, N dl deep)
   // leaves. Emptying whole columns instead sucks the water into the hole and jets it
   // up the wall.
-  const double zone = spec_.x - 2.0 * spacing_, ceiling = spec_.bed + spec_.depth + 0.5 * spacing_;
+  const double zone = spec_.x - 2.0 * spacing_, ceiling = spec_.bed + spec_.depth + (0.5 - spec_.rowShift) * spacing_;
   for (std::size_t i = 0; i < activeCount; ++i) {
     if (ps.kind[i] == Kind::Fluid && ps.x[i] > zone && ps.y[i] > ceiling) {
       pool.release(ps, i);

@@ -27,16 +27,17 @@ double Polyline::length() const {
   return s;
 }
 
-std::vector<Vec2> Polyline::resample(double spacing) const {
+std::vector<Vec2> Polyline::resample(double spacing, double phase) const {
   std::vector<Vec2> out;
   if (points.empty() || spacing <= 0.0) return out;
   const double total = length();
-  const auto count = static_cast<long>(std::floor(total / spacing * (1.0 + 1e-9) + 1e-9));
+  const auto count = static_cast<long>(std::floor((total / spacing - phase) * (1.0 + 1e-9) + 1e-9));
+  if (count < 0) return out;
   out.reserve(static_cast<std::size_t>(count) + 1);
   std::size_t seg = 1;
   double segStart = 0.0;  // arc length at points[seg - 1]
   for (long k = 0; k <= count; ++k) {
-    const double s = std::min(static_cast<double>(k) * spacing, total);
+    const double s = std::min((static_cast<double>(k) + phase) * spacing, total);
     while (seg + 1 < points.size() && segStart + (points[seg] - points[seg - 1]).norm() < s) {
       segStart += (points[seg] - points[seg - 1]).norm();
       ++seg;

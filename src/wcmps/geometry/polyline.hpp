@@ -13,9 +13,9 @@ struct Polyline {
   std::vector<Vec2> points;
 
   [[nodiscard]] double length() const;
-  // Points every `spacing` of arc length from the start, the end point included
-  // when the length is (within 1e-9 relative) a multiple of the spacing.
-  [[nodiscard]] std::vector<Vec2> resample(double spacing) const;
+  // Points at arc lengths (k + phase) x spacing from the start (phase in [0, 1)),
+  // the last included when it falls (within 1e-9 relative) on the end.
+  [[nodiscard]] std::vector<Vec2> resample(double spacing, double phase = 0.0) const;
   // The polyline moved by `distance` along its left normal (negative: right),
   // with mitred joins so that outer corners are filled; the miter is capped at
   // 4 x distance for very sharp turns.

@@ -69,8 +69,9 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
     double ax = scale * (fx + wx), ay = scale * (fy + wy);
     if (wallLaw && nearestWall < ps.size()) {
       const double nx = ps.nx[nearestWall], ny = ps.ny[nearestWall];
-      const double y = (ps.x[i] - ps.x[nearestWall]) * nx + (ps.y[i] - ps.y[nearestWall]) * ny;
-      if (y > 0.0 && y < 1.5 * dl) {
+      const double fromParticle = (ps.x[i] - ps.x[nearestWall]) * nx + (ps.y[i] - ps.y[nearestWall]) * ny;
+      const double y = fromParticle - s.wallDepth;  // from the wall line
+      if (y > 0.0 && fromParticle < 1.5 * dl) {
         const double tx = -ny, ty = nx;
         const double ut = ui * tx + vi * ty;
         const double uTau = frictionVelocity(std::abs(ut), y, s.molecular, s.wallLaw);

@@ -9,7 +9,9 @@
 // than 1.5 dl from it along the wall normal (the first particle row: it sits one
 // spacing from the wall particles) leaves its wall and dummy neighbours out of the
 // Laplacian and feels the wall shear instead: a = -(u_tau^2 / dl) t sign(u.t),
-// the force tau_w dl on a particle of volume dl^2, t the wall tangent.
+// the force tau_w dl on a particle of volume dl^2, t the wall tangent. The law's y is
+// the distance to the wall line: to the wall particle less wallDepth (dl/2 in the
+// Geometry layout, where the first row sits dl/2 from the wall line).
 #pragma once
 
 #include "wcmps/physics/wall_law.hpp"
@@ -23,6 +25,7 @@ struct ViscositySettings {
   bool sps = true;
   double smagorinsky = 0.18;
   WallLawSettings wallLaw;
+  double wallDepth = 0.0;  // m: how far the wall particles lie behind the wall line (layout)
 };
 
 // Fills scratch.nuEff for fluid particles; returns the largest value.

@@ -1,0 +1,199 @@
+// The solver's fused sweeps against the plain operators of operators.hpp, their
+// reference: the pressure acceleration (physics/pressure_term.hpp) against
+// -(1/rho0) <grad p> (9), the viscous acceleration (physics/viscous_term.hpp) against
+// nu <lap u> (11), on a jittered lattice in open water and next to a wall with dummy
+// layers; the wall-law branch against the log law (23) itself; the extrapolated wall
+// pressure (physics/wall_pressure.hpp) against rho g h under still water.
+#include "wcmps/lattice_constants.hpp"
+#include "wcmps/neighbour_list.hpp"
+#include "wcmps/operators.hpp"
+#include "wcmps/physics/pressure_term.hpp"
+#include "wcmps/physics/viscous_term.hpp"
+#include "wcmps/physics/wall_law.hpp"
+#include "wcmps/physics/wall_pressure.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace wcmps;
+
+namespace {
+constexpr double kDl = 0.01;
+
+// A block of fluid, n x m particles on a lattice jittered by +-jitter dl, over a flat
+// wall at y = -wallDepth (wall layer, then dummy layers below) when withWall.
+struct Scene {
+  Particles ps;
+  NeighbourGrid grid;
+  NeighbourList list;
+  OperatorConstants k;
+  Scratch scratch;
+};
+
+Scene makeScene(int n, int m, double jitter, bool withWall, double wallDepth = 0.0, int dummyLayers = 3) {
+  Scene s;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  // The wall line is y = 0: the first fluid row sits dl/2 above it when the wall
+  // particles lie dl/2 behind it (Geometry layout), dl above it when they lie on it.
+  const double y0 = withWall ? (wallDepth > 0.0 ? 0.5 : 1.0) * kDl : 0.0;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) s.ps.add(Kind::Fluid, Vec2((i + u(rng)) * kDl, y0 + (j + u(rng)) * kDl));
+  if (withWall)
+    for (int layer = 0; layer <= dummyLayers; ++layer)
+      for (int i = -4; i < n + 4; ++i) {
+        s.ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, Vec2(i * kDl, -wallDepth - layer * kDl));
+        if (layer == 0) s.ps.nx.back() = 0.0f, s.ps.ny.back() = 1.0f;
+      }
+  s.k.spacing = kDl;
+  s.k.reDensity = 2.1 * kDl;
+  s.k.reLaplacian = 3.1 * kDl;
+  s.k.density = latticeConstants(kDl, s.k.reDensity);
+  s.k.laplacian = latticeConstants(kDl, s.k.reLaplacian);
+  const double cell = s.k.reLaplacian + kDl;
+  s.grid = NeighbourGrid(Box{Vec2(-0.1, -0.1), Vec2(n * kDl + 0.1, m * kDl + 0.1)}, cell);
+  s.grid.update(s.ps);  // may reorder the particles: fields are set after it
+  s.list.build(s.ps, s.grid, cell, 64);
+  s.scratch.resize(s.ps.size());
+  return s;
+}
+
+double relativeDifference(const Vec2& a, const Vec2& b) { return (a - b).norm() / std::max(1e-300, b.norm()); }
+}  // namespace
+
+TEST(Sweeps, PressureAccelerationIsTheGradientOperator) {
+  for (const bool withWall : {false, true}) {
+    Scene s = makeScene(16, 12, 0.2, withWall);
+    const double rho0 = 1000.0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.kind[i] == Kind::Dummy ? 0.0 : 500.0 + 3.0e4 * s.ps.x[i] - 9810.0 * s.ps.y[i] + 1.0e5 * s.ps.x[i] * s.ps.y[i];
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Difference, s.scratch);
+    int checked = 0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      if (!s.ps.isFluid(i)) continue;
+      // Dummy particles carry no pressure: the reference leaves them out too.
+      const Vec2 g = gradient(s.ps, s.grid, i, s.ps.p.data(), s.k.reDensity, s.k.density.n0, Neighbours::NoDummy);
+      EXPECT_LT(relativeDifference(Vec2(s.scratch.px[i], s.scratch.py[i]), -g / rho0), 1e-12) << "particle " << i;
+      ++checked;
+    }
+    EXPECT_EQ(checked, 16 * 12);
+  }
+}
+
+TEST(Sweeps, SymmetricAndMinimumFormsDifferFromTheGradientByTheirReference) {
+  // sum (p_j - pRef) e_ij = sum (p_j - p_i) e_ij + (p_i - pRef) sum e_ij, with
+  // pRef = -p_i (symmetric) or min(p_i, min_j p_j) (minimum); (d/n0) sum e_ij is the
+  // gradient operator applied to a field that is 1 at every neighbour and 0 at i.
+  Scene s = makeScene(14, 10, 0.25, true);
+  const double rho0 = 1000.0;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.kind[i] == Kind::Dummy ? 0.0 : 2000.0 - 9810.0 * s.ps.y[i] + 50.0 * std::sin(300.0 * s.ps.x[i]);
+  for (const auto form : {PressureGradientForm::Symmetric, PressureGradientForm::Minimum}) {
+    pressureAcceleration(s.ps, s.list, s.k, rho0, form, s.scratch);
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      if (!s.ps.isFluid(i)) continue;
+      double pMin = s.ps.p[i];
+      std::vector<double> indicator(s.ps.size(), 1.0);
+      indicator[i] = 0.0;
+      s.grid.forEachNeighbour(s.ps, i, s.ps.x[i], s.ps.y[i], s.k.reDensity, [&](std::size_t j, double, double, double) {
+        if (s.ps.kind[j] != Kind::Dummy) pMin = std::min(pMin, s.ps.p[j]);
+      });
+      const double pRef = form == PressureGradientForm::Symmetric ? -s.ps.p[i] : pMin;
+      const Vec2 sumE = gradient(s.ps, s.grid, i, indicator.data(), s.k.reDensity, s.k.density.n0, Neighbours::NoDummy);
+      const Vec2 g = gradient(s.ps, s.grid, i, s.ps.p.data(), s.k.reDensity, s.k.density.n0, Neighbours::NoDummy);
+      const Vec2 expected = -(g + (s.ps.p[i] - pRef) * sumE) / rho0;
+      EXPECT_LT(relativeDifference(Vec2(s.scratch.px[i], s.scratch.py[i]), expected), 1e-10) << "particle " << i;
+    }
+  }
+}
+
+TEST(Sweeps, ViscousAccelerationIsNuTimesTheLaplacian) {
+  for (const bool withWall : {false, true}) {
+    Scene s = makeScene(16, 12, 0.2, withWall);
+    const ViscositySettings visc{1.0e-3, false, 0.18, {}, 0.0};
+    for (std::size_t i = 0; i < s.ps.size(); ++i)
+      if (s.ps.isFluid(i)) {
+        s.ps.u[i] = 0.3 + 4.0 * s.ps.y[i] * s.ps.y[i] + s.ps.x[i];
+        s.ps.v[i] = -0.2 * s.ps.x[i] * s.ps.y[i];
+      }  // walls and dummies keep u = 0: no slip
+    computeEffectiveViscosity(s.ps, s.list, s.k, visc, s.scratch);
+    viscousAcceleration(s.ps, s.list, s.k, visc, s.scratch);
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      if (!s.ps.isFluid(i)) continue;
+      EXPECT_DOUBLE_EQ(s.scratch.nuEff[i], visc.molecular);
+      const double lu = laplacian(s.ps, s.grid, i, s.ps.u.data(), s.k.reLaplacian, s.k.laplacian.n0, s.k.laplacian.lambda);
+      const double lv = laplacian(s.ps, s.grid, i, s.ps.v.data(), s.k.reLaplacian, s.k.laplacian.n0, s.k.laplacian.lambda);
+      EXPECT_LT(relativeDifference(Vec2(s.scratch.ax[i], s.scratch.ay[i]), visc.molecular * Vec2(lu, lv)), 1e-12);
+    }
+  }
+}
+
+TEST(Sweeps, WallLawBranchAppliesTheLogLawShearToTheFirstRow) {
+  // Both layouts: wall particles on the wall line (depth 0) or dl/2 behind it.
+  for (const double depth : {0.0, 0.5 * kDl}) {
+    Scene s = makeScene(16, 8, 0.0, true, depth);
+    ViscositySettings law{1.0e-6, false, 0.18, {true, 0.41, 5.2}, depth};
+    ViscositySettings plain = law;
+    plain.wallLaw.enabled = false;
+    for (std::size_t i = 0; i < s.ps.size(); ++i)
+      if (s.ps.isFluid(i)) s.ps.u[i] = 0.5 + 2.0 * s.ps.y[i];
+    computeEffectiveViscosity(s.ps, s.list, s.k, law, s.scratch);
+    viscousAcceleration(s.ps, s.list, s.k, plain, s.scratch);
+    const std::vector<double> plainAx = s.scratch.ax;
+    viscousAcceleration(s.ps, s.list, s.k, law, s.scratch);
+    const double scale = 2.0 * kDimensions / (s.k.laplacian.lambda * s.k.laplacian.n0);
+    int firstRow = 0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      if (!s.ps.isFluid(i)) continue;
+      const double yLine = s.ps.y[i];  // the wall line is y = 0 in both layouts
+      if (s.ps.y[i] + depth > 1.5 * kDl) {
+        EXPECT_DOUBLE_EQ(s.scratch.ax[i], plainAx[i]) << "rows above the first keep the Laplacian";
+        continue;
+      }
+      ++firstRow;
+      EXPECT_NEAR(yLine, depth > 0.0 ? 0.5 * kDl : kDl, 1e-12);
+      // The law itself: u / u_tau = ln(y u_tau / nu) / kappa + C+, solved here by bisection.
+      const double u = s.ps.u[i];
+      double lo = 1e-6, hi = u;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (u / mid - std::log(yLine * mid / 1.0e-6) / 0.41 - 5.2 > 0.0 ? lo : hi) = mid;
+      }
+      const double uTau = 0.5 * (lo + hi);
+      EXPECT_NEAR(frictionVelocity(u, yLine, 1.0e-6, law.wallLaw), uTau, 1e-9 * uTau);
+      // Fluid neighbours' Laplacian part, plus the wall shear -u_tau^2 / dl along x.
+      double fluidPart = 0.0;
+      s.grid.forEachNeighbour(s.ps, i, s.ps.x[i], s.ps.y[i], s.k.reLaplacian, [&](std::size_t j, double, double, double r2) {
+        if (s.ps.isFluid(j)) fluidPart += law.molecular * (s.ps.u[j] - u) * kernelWeight(std::sqrt(r2), s.k.reLaplacian);
+      });
+      EXPECT_NEAR(s.scratch.ax[i], scale * fluidPart - uTau * uTau / kDl, 1e-9 * uTau * uTau / kDl);
+      EXPECT_NEAR(s.scratch.ay[i], 0.0, 1e-12);
+    }
+    EXPECT_EQ(firstRow, 16);
+  }
+}
+
+TEST(Sweeps, ExtrapolatedWallPressureIsHydrostaticUnderStillWater) {
+  // Still water of depth H over the wall line y = 0: p_f = rho g (H - y_f) exactly,
+  // so the wall particle dl/2 below the line must carry rho g (H + dl/2).
+  Scene s = makeScene(16, 10, 0.0, true, 0.5 * kDl);
+  const double rho0 = 1000.0, g = 9.81, surface = 10 * kDl;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.isFluid(i) ? rho0 * g * (surface - s.ps.y[i]) : -1.0;
+  extrapolateWallPressure(s.ps, s.list, s.k, rho0, Vec2(0.0, -g), true);
+  int walls = 0;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    if (s.ps.kind[i] == Kind::Dummy) {
+      EXPECT_EQ(s.ps.p[i], -1.0) << "dummies are left alone";
+    }
+    if (s.ps.kind[i] != Kind::Wall) continue;
+    const bool covered = s.ps.x[i] > 2.0 * kDl && s.ps.x[i] < 13.0 * kDl;
+    if (covered) {
+      EXPECT_NEAR(s.ps.p[i], rho0 * g * (surface + 0.5 * kDl), 1e-9);
+    }
+    if (s.ps.x[i] < -2.5 * kDl) {
+      EXPECT_EQ(s.ps.p[i], 0.0) << "no fluid neighbour: no pressure";
+    }
+    ++walls;
+  }
+  EXPECT_GT(walls, 16);
+}
