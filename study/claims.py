@@ -341,7 +341,7 @@ def claim_accuracy(results, scenes):
 
 STAND_INS = [
     "**Free surface of the ogees**: the USACE Hydraulic Design Criteria upper nappe of the "
-    "WES crest at H/H_d = 1 (`/work/shared/reference/wes_upper_nappe_Hd1.csv`, normalised by "
+    "WES crest at H/H_d = 1 (`compare/lines/refs/wes_upper_nappe_Hd1.csv`, normalised by "
     "H_d) — a standard design profile, not the paper's lab data (Kim & Park 2005; Chatila & "
     "Tabbara 2004 are not available here). Only H/H_d = 1 is scored against it.",
     "**Velocity profile**: no measured profile is available; claim 2 uses the finest "
@@ -351,7 +351,7 @@ STAND_INS = [
     "(the WES crest is the lower nappe of a ventilated sharp-crested weir at H_d; USACE HDC "
     "111-16 gives |p| < 0.1 ρ g H_d there) over x/H_d = 0 … 1.",
     "**Curved bed**: the bed is the project's stand-in hump with the paper's dimensions "
-    "(method §5), scored only on the paper's measured upstream depths 0.447 m (q = 0.1115) "
+    "(`docs/method.md` §5), scored only on the paper's measured upstream depths 0.447 m (q = 0.1115) "
     "and 0.378 m (q = 0.0375) over the approach reach.",
     "**Ogee head–discharge**: q = C H^1.5 with C ≈ 2.18–2.22 at H/H_d = 1 (USACE/USBR); "
     "the energy head H_e is read at the upstream gauge.",

@@ -348,7 +348,7 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
     if hyd:
         body = [[METHOD_LABEL[r["method"]], r["level"]] + [fmt(r.get(k), 4) for k in hyd] for r in rows
                 if any(r.get(k) is not None for k in hyd)]
-        md += ["## Hydraulic checks (method §5)", "", _table(["method", "level"] + [k[4:] for k in hyd], body), ""]
+        md += ["## Hydraulic checks (docs/method.md §5)", "", _table(["method", "level"] + [k[4:] for k in hyd], body), ""]
         for e in scene.expectations():
             if "target" in e:
                 md.append(f"- {e['name']}: {e['what']}; target {e['target'][0]:g}"
@@ -364,7 +364,7 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
     if refs:
         md += [f"- `{c}`: {r}" for c, r in sorted(refs.items())]
     md += ["- Curves without a reference are scored only method against method.",
-           "- See the method §5 notes: the curved bed is a stand-in hump with the paper's "
+           "- See docs/method.md §5: the curved bed is a stand-in hump with the paper's "
            "dimensions; the paper's own measurements are not available here.", ""]
     pics = []
     for rname, c in sorted(by_run.items()):
@@ -383,7 +383,7 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
     md += ["## Files", "", "- `runs.csv`: one row per run, cost and every metric "
            "(`ref.<curve>.<metric>`: against the lines' reference; `other.<curve>.<metric>`: "
            "against the other method's finest run, bias = this run − the other; "
-           "`self.<curve>.rmse`: against the same method one level finer; `hyd.*`: method §5 checks; "
+           "`self.<curve>.rmse`: against the same method one level finer; `hyd.*`: the checks of docs/method.md §5; "
            "`run.*`: the solver's own numbers).",
            "- `runs/<run>/run.json`: inputs, their hash, cost; `runs/<run>/log.txt`, `command.txt`.",
            "- `compare/<run>_ref/`, `compare/<run>_vs_<other>/`: mpsvof-compare output "
