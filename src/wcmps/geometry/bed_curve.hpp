@@ -1,6 +1,6 @@
 // A bed curve (method §5, Geometry): the solid boundary under the flow, as a chain of
 // smooth pieces from upstream to downstream. Coordinates: x downstream, y upward (the
-// The method page writes the WES crest with y downward; the curves convert), z out of the plane.
+// method page writes the WES crest with y downward; the curves convert), z out of the plane.
 // Travelling along the bed from upstream to downstream the FLUID IS ON THE LEFT, so a
 // point above the bed has a positive Polyline::signedDistance and an offset by a
 // negative distance moves into the solid (where the MPS dummy layers go).

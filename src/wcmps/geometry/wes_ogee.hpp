@@ -18,7 +18,7 @@
 // The three circles are derived, not tabulated: R1's centre is (0, -R1) and each smaller
 // circle's centre lies on the common normal at the joint, so position and slope are
 // continuous at every crest joint. With the method page's x breakpoints the R3 circle's
-// leftmost point falls at x = -0.105 - 0.8 * 0.171 - 0.04 = -0.2818 H_d exactly, as the
+// leftmost point falls at x = -0.105 - 0.8 * 0.171 - 0.04 = -0.2818 H_d exactly, as
 // the method page says; its height is y_f = -0.1359946 H_d, which the method page rounds to 0.136 H_d (a
 // difference of 5.4e-6 H_d).
 //
