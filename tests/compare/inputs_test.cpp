@@ -42,11 +42,25 @@ TEST(Csv, RaggedRowAndMissingFileNameTheFile) {
   expectInputError([&] { (void)mpsvof::readCsv(dir / "none.csv"); }, {"none.csv", "not found"});
 }
 
+// The USACE upper nappe the ogee lines files score against, kept in the repository.
+const fs::path kWesNappe = fs::path(MPSVOF_SOURCE_DIR) / "compare" / "lines" / "refs" / "wes_upper_nappe_Hd1.csv";
+
+TEST(Reference, TheWesNappeIsInTheRepositoryWithItsHeader) {
+  ASSERT_TRUE(fs::exists(kWesNappe)) << kWesNappe;
+  const auto t = mpsvof::readCsv(kWesNappe);  // the comment header is skipped
+  ASSERT_EQ(t.header.size(), 2u);
+  EXPECT_EQ(t.header[0], "x_over_Hd");
+  EXPECT_EQ(t.header[1], "y_over_Hd");
+  ASSERT_EQ(t.rows.size(), 15u);
+  EXPECT_DOUBLE_EQ(t.rows.front()[0], -1.0);
+  EXPECT_DOUBLE_EQ(t.rows[5][0], 0.0);  // the apex station
+  EXPECT_DOUBLE_EQ(t.rows[5][1], 0.755);
+  EXPECT_DOUBLE_EQ(t.rows.back()[0], 1.8);
+  EXPECT_DOUBLE_EQ(t.rows.back()[1], -0.857);
+}
+
 TEST(Reference, ScaleAndOffsetMapTheNormalisedNappeOntoTheScene) {
-  const fs::path wes = "/work/shared/reference/wes_upper_nappe_Hd1.csv";
-  const auto dir = synth::freshDir("ref");
-  const fs::path file = fs::exists(wes) ? wes : dir / "wes.csv";
-  if (!fs::exists(wes)) synth::writeText(file, "# stand-in\nx_over_Hd,y_over_Hd\n-1.0,0.933\n0.0,0.755\n1.8,-0.857\n");
+  const fs::path file = kWesNappe;
   mpsvof::ReferenceSpec spec;
   spec.file = file;
   spec.coordColumn = "x_over_Hd";
@@ -145,8 +159,7 @@ TEST(LinesConfig, TyposAndBadValuesNameFileLineAndKey) {
 }
 
 TEST(LinesConfig, EverySceneFileInCompareLinesParses) {
-  // They point at /work/shared/reference; without it there is nothing to check them against.
-  if (!fs::exists("/work/shared/reference/wes_upper_nappe_Hd1.csv")) GTEST_SKIP() << "no /work/shared/reference";
+  // Every reference they name is in the repository (compare/lines/refs/): nothing to skip.
   std::size_t n = 0;
   for (const auto& e : fs::directory_iterator(fs::path(MPSVOF_SOURCE_DIR) / "compare" / "lines"))
     if (e.path().extension() == ".toml") {
@@ -154,4 +167,40 @@ TEST(LinesConfig, EverySceneFileInCompareLinesParses) {
       ++n;
     }
   EXPECT_GE(n, 4u);
+}
+
+namespace {
+// Makes `dir` the working directory for the scope, and restores the old one.
+struct WorkingDirectory {
+  explicit WorkingDirectory(const fs::path& dir) : old(fs::current_path()) { fs::current_path(dir); }
+  ~WorkingDirectory() { fs::current_path(old); }
+  WorkingDirectory(const WorkingDirectory&) = delete;
+  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
+  fs::path old;
+};
+}  // namespace
+
+TEST(LinesConfig, RelativeReferencePathsAreResolvedAgainstTheLinesFileNotTheWorkingDirectory) {
+  const fs::path linesDir = fs::path(MPSVOF_SOURCE_DIR) / "compare" / "lines";
+  const auto elsewhere = synth::freshDir("cwd");
+  for (const char* scene : {"ogee45_H100.toml", "ogee60_H100.toml"}) {
+    // From an unrelated working directory, the lines file named by its absolute path ...
+    {
+      const WorkingDirectory cwd(elsewhere);
+      const auto cfg = mpsvof::readLinesConfig(linesDir / scene);
+      ASSERT_EQ(cfg.surfaces.size(), 1u) << scene;
+      ASSERT_EQ(cfg.surfaces[0].references.size(), 1u) << scene;
+      EXPECT_TRUE(fs::equivalent(cfg.surfaces[0].references[0].file, kWesNappe)) << scene;
+      ASSERT_EQ(cfg.bedPressures.size(), 1u) << scene;
+      EXPECT_TRUE(fs::exists(cfg.bedPressures[0].bedSource)) << cfg.bedPressures[0].bedSource;
+    }
+    // ... and from the repository root and from compare/, by a relative path.
+    for (const auto& [dir, rel] : {std::pair{fs::path(MPSVOF_SOURCE_DIR), fs::path("compare/lines") / scene},
+                                   std::pair{fs::path(MPSVOF_SOURCE_DIR) / "compare", fs::path("lines") / scene}}) {
+      const WorkingDirectory cwd(dir);
+      const auto cfg = mpsvof::readLinesConfig(rel);
+      ASSERT_EQ(cfg.surfaces.size(), 1u) << scene;
+      EXPECT_TRUE(fs::equivalent(cfg.surfaces[0].references[0].file, kWesNappe)) << dir << " " << rel;
+    }
+  }
 }
