@@ -28,6 +28,7 @@ if(WCMPS_BUILD_COMPARE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists
 endif()
 add_subdirectory(foam)
 add_subdirectory(study)
+add_subdirectory(repo)
 
 # A tiny consumer project built against the installed tree (find_package(wcmps)).
 add_test(NAME install_consumer
