@@ -82,6 +82,7 @@ struct InletSpec {
   double depthGaugeOffset = 0.0;  // discharge mode: depth measured this far downstream (m)
   double depthRelaxation = 0.1;   // s, discharge mode: time constant of the depth update
   double minGap = 0.95;           // fixed: free room (spacings) a new particle needs
+  double rampTime = 0.0;          // s: the inflow velocity rises linearly from 0 over it
 };
 
 struct OutletSpec {

@@ -182,6 +182,11 @@ void readInlet(TableReader t, CaseConfig& c) {
   in.depthGaugeOffset = t.positive("depth_gauge_offset", 5.0 * c.spacing);
   in.depthRelaxation = t.positive("depth_relaxation", 0.1);
   in.minGap = t.number("min_gap", 0.95);
+  // The pool starts at rest: a buffer moving at full speed from t = 0 rams it (a water
+  // hammer of rho c0 u, 3.9 kPa on the 45 deg ogee, which threw a surface particle off
+  // next to the inlet at dl = 2.5 mm). The paper's scheme starts at full speed.
+  in.rampTime = t.number("ramp_time", c.scheme == Scheme::Paper ? 0.0 : 0.2);
+  if (!(in.rampTime >= 0.0)) t.fail("ramp_time", "must be >= 0 (s)");
   if (in.minGap < 0.0 || in.minGap > 1.0) t.fail("min_gap", "the free room a new particle needs is between 0 and 1 spacing");
   t.finish();
 }

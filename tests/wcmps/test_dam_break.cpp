@@ -13,11 +13,13 @@
 using namespace wcmps;
 
 namespace {
-double front(const Particles& ps) {
+// The front: the largest x of any fluid particle, plus the half cell it stands for in
+// the geometry layout (its column's edge), so that the column starts at x = L.
+double front(const Particles& ps, const CaseConfig& c) {
   double x = -1e9;
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.isFluid(i)) x = std::max(x, ps.x[i]);
-  return x;
+  return x + c.cellShift() * c.spacing;
 }
 }  // namespace
 
@@ -25,12 +27,12 @@ TEST(DamBreak, FrontMonotoneAndBehindRitter) {
   const CaseConfig c = loadCase(test::sourcePath("mpsCases/damBreak.toml"), {"particles.spacing=0.04", "time.end_time=0.6"});
   Solver solver(c, buildParticles(c));
   const double L = 1.0, H = 2.0, g = 9.81;
-  double previous = front(solver.particles());
+  double previous = front(solver.particles(), c);
   EXPECT_NEAR(previous, L, 1e-9);
   int checks = 0;
   while (solver.time() < c.endTime) {
     ASSERT_FALSE(solver.step().has_value());
-    const double x = front(solver.particles());
+    const double x = front(solver.particles(), c);
     if (x > 4.0 - 2.0 * c.spacing) break;  // the surge has reached the far wall
     EXPECT_GE(x, previous) << "front moved back at t = " << solver.time();
     EXPECT_LT(x, L + 2.0 * std::sqrt(g * H) * solver.time()) << "front outran Ritter at t = " << solver.time();

@@ -52,10 +52,13 @@ TEST(Scenes, FluidOverTheBedHasAFullSupport) {
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (!ps.isFluid(i)) continue;
       const double wallDistance = fluidSideDistance(c.walls, ps.position(i));
-      EXPECT_GT(wallDistance, 0.5 * dl) << "fluid particle at (" << ps.x[i] << ", " << ps.y[i] << ") in or behind a wall";
+      // Half a cell from the wall line at least (the geometry layout's first row sits
+      // exactly there, less the hydrostatic squeeze of the layer under it; the paper's
+      // sits a spacing away).
+      EXPECT_GT(wallDistance, 0.45 * dl) << "fluid particle at (" << ps.x[i] << ", " << ps.y[i] << ") in or behind a wall";
       // On the bed: the first row, away from the pool's own edges (top, ends).
       const bool interior = ps.y[i] < pool.max.y() - 3.0 * dl && ps.x[i] > pool.min.x() + 3.0 * dl && ps.x[i] < pool.max.x() - 3.0 * dl;
-      if (wallDistance < 1.5 * dl && interior) {
+      if (wallDistance < (1.5 - c.cellShift()) * dl && interior) {
         ++onBed;
         worst = std::max(worst, std::abs(ps.n[i] / n0 - 1.0));
       }

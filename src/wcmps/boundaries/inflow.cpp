@@ -6,7 +6,8 @@
 namespace wcmps {
 
 Inflow::Inflow(const InletSpec& spec, double spacing, double density, double gravity)
-    : spec_(spec), spacing_(spacing), density_(density), gravity_(gravity), depth_(spec.depth) {
+    : spec_(spec), spacing_(spacing), density_(density), gravity_(gravity), depth_(spec.depth),
+      ramp_(spec.rampTime > 0.0 ? 0.0 : 1.0) {
   rows_ = std::max(1, static_cast<int>(std::floor(spec.depth / spacing + 1e-9)));
   maxRows_ = spec.mode == InletMode::Discharge ? 3 * rows_ + 2 : rows_;
   travelled_.assign(static_cast<std::size_t>(maxRows_) + 1, 0.0);
@@ -15,11 +16,11 @@ Inflow::Inflow(const InletSpec& spec, double spacing, double density, double gra
 double Inflow::rowVelocity(int row) const {
   const double rows = rows_;
   const double discharge = spec_.mode == InletMode::Discharge ? spec_.discharge : spec_.velocity * rows * spacing_;
-  if (spec_.profile == InletProfile::Uniform) return discharge / (rows * spacing_);
+  if (spec_.profile == InletProfile::Uniform) return ramp_ * discharge / (rows * spacing_);
   // Power law u_k = A (k/N)^(1/m), scaled so that sum_k u_k dl = q.
   double sum = 0.0;
   for (int k = 1; k <= rows_; ++k) sum += std::pow(k / rows, 1.0 / spec_.powerExponent);
-  return discharge / (sum * spacing_) * std::pow(row / rows, 1.0 / spec_.powerExponent);
+  return ramp_ * discharge / (sum * spacing_) * std::pow(row / rows, 1.0 / spec_.powerExponent);
 }
 
 int Inflow::rowOf(double y) const noexcept {
@@ -74,7 +75,8 @@ void Inflow::updateDepth(const Particles& ps, double dt) {
   rows_ = std::clamp(static_cast<int>(std::lround(depth_ / spacing_)), 1, maxRows_);
 }
 
-long Inflow::apply(Particles& ps, StoragePool& pool, double dt) {
+long Inflow::apply(Particles& ps, StoragePool& pool, double dt, double time) {
+  ramp_ = spec_.rampTime > 0.0 ? std::min(1.0, time / spec_.rampTime) : 1.0;
   const bool buffer = spec_.type == InletType::Buffer;
   long entered = 0;
   if (buffer && spec_.mode == InletMode::Discharge) updateDepth(ps, dt);

@@ -37,10 +37,10 @@ class Inflow {
   void addInitialParticles(Particles& ps) const;
   // Moves the buffer, converts and inserts particles; returns how many became fluid
   // (less those that flowed back out through the inlet).
-  long apply(Particles& ps, StoragePool& pool, double dt);
+  long apply(Particles& ps, StoragePool& pool, double dt, double time);
 
   [[nodiscard]] double depth() const noexcept { return depth_; }
-  [[nodiscard]] double rowVelocity(int row) const;  // row 1..N
+  [[nodiscard]] double rowVelocity(int row) const;  // row 1..N, at the current ramp
   [[nodiscard]] int rows() const noexcept { return rows_; }
   struct State {
     double depth = 0.0;
@@ -68,6 +68,7 @@ class Inflow {
   InletSpec spec_;
   double spacing_, density_, gravity_;
   double depth_;
+  double ramp_;  // inlet.ramp_time: 0 ... 1, the share of the inflow velocity reached
   int rows_;
   int maxRows_;
   std::vector<double> travelled_;  // s_k, index k (1..maxRows)

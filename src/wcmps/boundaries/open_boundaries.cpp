@@ -20,7 +20,7 @@ void OpenBoundaries::apply(Particles& ps, std::size_t activeCount, double dt, do
   if (!active()) return;
   pool_.beginStep(ps, activeCount);
   if (outflow_) outflowTotal_ += outflow_->apply(ps, activeCount, pool_);
-  if (inflow_) inflowTotal_ += inflow_->apply(ps, pool_, dt);
+  if (inflow_) inflowTotal_ += inflow_->apply(ps, pool_, dt, time);
   history_.push_back({time, inflowTotal_, outflowTotal_});
   if (history_.size() % 64 == 0) pool_.verify(ps);
 }
