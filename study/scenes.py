@@ -92,6 +92,10 @@ class Scene:
 
     # --- what the hydraulics say -------------------------------------------------------
     def head_ratio(self):
+        """H/H_d of an ogee scene: _H100 = 1.00, _H133 = 1.33; _Hd (design head, q = 2.2
+        H_d^1.5) = 1."""
+        if self.name.endswith("_Hd"):
+            return 1.0
         m = re.search(r"_H(\d{3})$", self.name)
         return int(m.group(1)) / 100.0 if m else None
 

@@ -10,7 +10,7 @@ set(FOAM_CASES ${PROJECT_SOURCE_DIR}/foamCases)
 add_test(NAME foam_blockMeshDicts_current
   COMMAND bash ${FOAM_TEST} dicts ${FOAM_CASES} $<TARGET_FILE:wcmps_app>)
 
-foreach(case damBreak ogee45_H100 ogee45_H133 ogee60_H075 ogee60_H100 ogee60_H150
+foreach(case damBreak ogee45_H100 ogee45_H133 ogee45_Hd ogee60_H075 ogee60_H100 ogee60_H150 ogee60_Hd
              curvedBed_q1115 curvedBed_q0375)
   add_test(NAME foam_mesh_${case} COMMAND bash ${FOAM_TEST} mesh ${FOAM_CASES} ${case})
   set_tests_properties(foam_mesh_${case} PROPERTIES TIMEOUT 600)

@@ -23,7 +23,7 @@ std::vector<std::string> caseFiles() {
   return files;
 }
 
-const char* kScenes[] = {"ogee45_H100", "ogee45_H133", "ogee60_H075", "ogee60_H100", "ogee60_H150",
+const char* kScenes[] = {"ogee45_H100", "ogee45_H133", "ogee45_Hd", "ogee60_H075", "ogee60_H100", "ogee60_H150", "ogee60_Hd",
                          "curvedBed_q1115", "curvedBed_q0375"};
 }  // namespace
 
