@@ -77,8 +77,8 @@ BATTERY = [
 # CPU seconds of the medium level, one thread, on this project's 2-core machine (measured,
 # for the budget's estimates only; another level costs (Δl_medium/Δl)^3 as much: 2D, Δt ∝ Δl).
 MEDIUM_CPU_S = {"hydrostatic": 12.0, "damBreak": 60.0, "ogee45_H100": 75.0, "ogee45_Hd": 75.0,
-                "ogee60_H100": 1650.0, "ogee60_Hd": 1650.0, "curvedBed_q1115": 1200.0,
-                "curvedBed_q0375": 1200.0}
+                "ogee60_H100": 1650.0, "ogee60_Hd": 1650.0, "curvedBed_q1115": 200.0,
+                "curvedBed_q0375": 200.0}
 
 
 def estimated_cpu_s(scene, level):
