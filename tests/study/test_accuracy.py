@@ -309,3 +309,29 @@ class EndToEnd(TempDir, unittest.TestCase):
         bed = acc.scene_bed(s, WCMPS, 0.01)
         self.assertAlmostEqual(float(bed(-0.125)), -0.075, places=6)
         self.assertAlmostEqual(float(bed(0.0)), 0.0, places=4)
+
+    def test_measure_tiny_runs(self):
+        """The battery's readers on real run folders: a few steps of ogee45_Hd (coarse) and
+        of the hydrostatic tank, measured as the battery measures them."""
+        from helpers import COMPARE, TINY_END, TINY_MPS_SETS
+        from study.runner import RunSpec, execute
+        ctx = Context(wcmps=WCMPS, compare=COMPARE, nice=[])
+        for name, kind, level in (("ogee45_Hd", "ogee", "coarse"), ("hydrostatic", "hydrostatic", "medium")):
+            with self.subTest(name):
+                s = load_scene(name)
+                spec = RunSpec(s, "mps", level, sets=dict(TINY_MPS_SETS), end_time=TINY_END)
+                rec = execute(spec, self.tmp / name / "runs" / spec.name, ctx)
+                self.assertEqual(rec["status"], "ok", rec.get("reason"))
+                m = acc.measure_run(s, kind, rec, ctx, self.tmp, log=lambda *_: None)
+                if kind == "ogee":
+                    g = m["gauges"]["head"]
+                    # a still pool at the design level: H_e ~ H_d at the start
+                    self.assertAlmostEqual(g["eta_m"], 0.048, delta=0.006)
+                    self.assertTrue(0.8 < g["H_e_over_H_d"] < 1.2)
+                    # (no water over the crest yet: the pool ends upstream of the apex)
+                    self.assertIn("area_fraction", m)
+                    self.assertIn("crest_row", m)
+                    self.assertIn("nappe_elevation", m.get("ref", {}), m)
+                else:
+                    self.assertAlmostEqual(m["surface_m"], 0.5, delta=0.011)
+                    self.assertEqual(set(m["levels"]), {"0.25", "0.5", "0.75"})
