@@ -241,17 +241,22 @@ def free_surface(frame, dl, lo, hi):
 
 
 def pressure_at(frame, y0, dl, lo, hi):
-    """Pressure at height y0 on the interior lines x in [lo, hi]: the least-squares line
-    p = a + b (y - y0) through the fluid particles within 1.5 Δl of y0; returns a."""
+    """Pressure at height y0 on the interior lines x in [lo, hi]: the weighted least-squares
+    line p = a + b (y - y0) through the fluid particles within 2 Δl of y0, triangular
+    weights 1 - |y - y0|/(2 Δl); returns a. The weights of the rows at y0 and y0 ± Δl
+    (1, 1/2, 1/2) cancel an odd-even row oscillation of the pressure, which a plain
+    average over an odd number of rows would turn into a bias."""
     fl = frame["kind"] == 0
-    sel = fl & (frame["x"] >= lo) & (frame["x"] <= hi) & (np.abs(frame["y"] - y0) <= 1.5 * dl)
+    dy = frame["y"] - y0
+    sel = fl & (frame["x"] >= lo) & (frame["x"] <= hi) & (np.abs(dy) < 2.0 * dl)
     if sel.sum() < 3:
         return math.nan
-    dy = frame["y"][sel] - y0
+    dy = dy[sel]
     p = frame["p"][sel]
+    w = 1.0 - np.abs(dy) / (2.0 * dl)
     if np.ptp(dy) < 1e-12:
-        return float(p.mean())
-    b, a = np.polyfit(dy, p, 1)
+        return float(np.average(p, weights=w))
+    b, a = np.polyfit(dy, p, 1, w=np.sqrt(w))
     return float(a)
 
 
@@ -626,7 +631,8 @@ def render(entries, meta):
               f"{HYDRO_WINDOW:g} s, at 1/4, 1/2, 3/4 of the depth below the surface S, against "
               "ρg(S − y). S: the time-mean free surface from the particles (the mean over the "
               "interior Δl-wide columns of the top fluid particle + Δl/2); H = S − floor. "
-              "Pressure at y: least-squares line through the fluid particles within 1.5 Δl. "
+              "Pressure at y: weighted least-squares line through the fluid particles within 2 Δl "
+              "(triangular weights, which cancel an odd–even row oscillation of the pressure). "
               "Error in % of the local ρg(S − y) and of ρgH; std: of the frame values over "
               "time, % of ρgH. Probes: the case's kernel-interpolated probes at x = 0.5 m, fixed y.", "",
               "| Δl [m] | S [m] | err 1/4 [% local] | err 1/2 | err 3/4 | err 1/4 [% ρgH] | err 1/2 | err 3/4 | std 1/4 [% ρgH] | std 1/2 | std 3/4 | probes err [% local] q / h / tq | CPU [s] | note |",

@@ -75,6 +75,15 @@ class Hydrostatic(unittest.TestCase):
             self.assertAlmostEqual(lv["error_pct_rhogH"], 100 * 200 / rgh, places=6)
             self.assertAlmostEqual(lv["std_pct_rhogH"], 100 * 100 / rgh, places=6)
 
+    def test_odd_even_rows_cancel(self):
+        # a row-alternating pressure +-10 % of rho g H about the exact field: no bias
+        fr = self.tank(0.0)
+        k = np.round(fr["y"] / self.dl - 0.5).astype(int)
+        fr["p"] = fr["p"] + np.where(k % 2 == 0, 1.0, -1.0) * 0.1 * RHO * G * 0.5
+        m = acc.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
+        for f in ("0.25", "0.5", "0.75"):
+            self.assertAlmostEqual(m["levels"][f]["error_pct_rhogH"], 0.0, places=6)
+
     def test_wall_particles_and_walls_are_ignored(self):
         fr = with_walls(self.tank(0.0), 0.0, self.dl, 0.5 * self.dl)
         fr["p"][fr["kind"] == 1] = 1e6
