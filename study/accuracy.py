@@ -429,10 +429,11 @@ def plan(levels, scenes=None, budget_s=3600.0, only=None):
         if scenes and scene not in scenes:
             continue
         for level in level_order([l for l in levels if l in allowed]):
-            if only is not None and (scene, level) not in only:
-                continue
             est = estimated_cpu_s(scene, level)
-            if est > budget_s:
+            if only is not None and (scene, level) not in only:
+                out.append((scene, kind, level, False, "not run: left out of this reduced "
+                            f"battery (--only; about {est / 60:.1f} CPU min estimated)"))
+            elif est > budget_s:
                 out.append((scene, kind, level, False,
                             f"not run: about {est / 60:.0f} CPU min estimated, over the "
                             f"{budget_s / 60:.0f} min budget"))

@@ -222,7 +222,8 @@ class Battery(TempDir, unittest.TestCase):
         self.assertNotIn(("hydrostatic", "coarse"), got)      # Δl 0.02 and 0.01 only
         self.assertNotIn(("curvedBed_q1115", "fine"), got)
         rows = acc.plan(["coarse", "medium"], only={("ogee45_Hd", "coarse")})
-        self.assertEqual([(s, l) for s, _, l, _, _ in rows], [("ogee45_Hd", "coarse")])
+        self.assertEqual([(s, l) for s, _, l, run, _ in rows if run], [("ogee45_Hd", "coarse")])
+        self.assertIn("--only", dict(((s, l), n) for s, _, l, _, n in rows)[("ogee45_Hd", "medium")])
 
     def test_overrides_name_and_key_the_runs(self):
         self.assertEqual(acc.run_name("coarse", {}), "mps_coarse")
