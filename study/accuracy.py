@@ -494,9 +494,9 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
         x0, x1 = tank_extent(case)
         blk = case["fluid"][0]
         width = blk["max"][0] - blk["min"][0]
-        frames = load_frames(out_dir, (0.0, rec.get("sim_time_s") or scene.end_time))
+        frames = load_frames(out_dir, (0.0, scene.end_time + 1.0))
         res.update(dambreak_metrics(frames, dl, x0, width, x_end=x1))
-        res["window_s"] = [0.0, rec.get("sim_time_s")]
+        res["window_s"] = [0.0, frames[-1][0] if frames else None]
     elif kind == "ogee":
         hd = scene.bed["design_head"]
         q = scene.discharge
@@ -572,7 +572,11 @@ def run_battery(levels, sets, variant, scenes=None, jobs=1, budget_s=3600.0, res
                       "wall_s": rec.get("wall_s"), "reused": rec.get("reused"),
                       "particles": rec.get("size"), "steps": rec.get("steps"),
                       "hash": (rec.get("hash") or "")[:16]})
-            if rec.get("ok"):
+            # the dam break's front is read from the frames written before a failure too
+            # (a splash leaving the box late in the run leaves the front's T* range intact)
+            partial = kind == "dambreak" and rec.get("status") == "unstable" and \
+                (Path(rec.get("output", "")) / "particles.pvd").is_file()
+            if rec.get("ok") or partial:
                 try:
                     e["metrics"] = measure_run(scene, kind, rec, ctx, results, log)
                 except Exception as ex:      # a broken reader never hides the other rows
@@ -619,7 +623,9 @@ def render(entries, meta):
         if e.get("note"):
             return e["note"]
         if e.get("status") != "ok":
-            return f"{e.get('status')}: {e.get('reason', '')}"
+            return f"{e.get('status')}: {e.get('reason', '')}" + (
+                f"; measured on the frames before it (to t = {e['metrics']['window_s'][1]:g} s)"
+                if e.get("metrics") else "")
         if "metrics_error" in e:
             return "metrics failed: " + e["metrics_error"]
         return ""
