@@ -74,11 +74,13 @@ BATTERY = [
     ("curvedBed_q1115", "curved", ("coarse", "medium")),
     ("curvedBed_q0375", "curved", ("coarse", "medium")),
 ]
-# CPU seconds of the medium level, one thread, on this project's 2-core machine (measured,
-# for the budget's estimates only; another level costs (Δl_medium/Δl)^3 as much: 2D, Δt ∝ Δl).
-MEDIUM_CPU_S = {"hydrostatic": 12.0, "damBreak": 60.0, "ogee45_H100": 75.0, "ogee45_Hd": 75.0,
-                "ogee60_H100": 1650.0, "ogee60_Hd": 1650.0, "curvedBed_q1115": 200.0,
-                "curvedBed_q0375": 200.0}
+# CPU seconds of the medium level, one thread, on this project's 2-core machine (measured
+# 2026-12-16 on commit 5ae18df's solver with other work beside it; ogee60 from the issue's
+# 25-30 min; curved beds from their coarse runs x 8), for the budget's estimates only;
+# another level costs (Δl_medium/Δl)^3 as much (2D, Δt ∝ Δl).
+MEDIUM_CPU_S = {"hydrostatic": 15.0, "damBreak": 115.0, "ogee45_H100": 73.0, "ogee45_Hd": 74.0,
+                "ogee60_H100": 1650.0, "ogee60_Hd": 1650.0, "curvedBed_q1115": 180.0,
+                "curvedBed_q0375": 140.0}
 
 
 def estimated_cpu_s(scene, level):
