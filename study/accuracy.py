@@ -705,10 +705,11 @@ def render(entries, meta):
               "H_e of the head gauge. Area fraction: N Δl² of the fluid particles with |x| < Δl "
               "over the area between the bed and the surface (top particle + Δl/2) there; 1 = "
               "no bulking (in brackets: from bed + Δl/2, the paper layout's first fluid cell "
-              "edge). Nappe: RMSE of the time-mean surface against the lines' reference "
+              "edge). C line: C from the comparison tool's surface line over x_head ± H_d/4 (the "
+              "study's hyd.discharge_coefficient). Nappe: RMSE of the time-mean surface against the lines' reference "
               "(USACE upper nappe, H/H_d = 1).", "",
-              "| scene | Δl [m] | gauge | x [m] | η [m] | H_e [m] | H_e/H_d | C | C WES | C err [%] | crest row |u| [m/s] | √(2g(H_e−y)) | ratio | row y [m] | area fraction | nappe RMSE [mm] | CPU [s] | note |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "| scene | Δl [m] | gauge | x [m] | η [m] | H_e [m] | H_e/H_d | C | C WES | C err [%] | C line | crest row |u| [m/s] | √(2g(H_e−y)) | ratio | row y [m] | area fraction | nappe RMSE [mm] | CPU [s] | note |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for e in og:
             m = e.get("metrics") or {}
             gauges = m.get("gauges") or {"": {}}
@@ -722,13 +723,14 @@ def render(entries, meta):
                          _pct(gm.get("C_error_pct"))]
                 if first:
                     af = m.get("area_fraction")
-                    cells += [_f(cr.get("speed_ms")), _f(cr.get("ideal_ms")), _f(cr.get("ratio")),
+                    cells += [_f((m.get("hyd") or {}).get("discharge_coefficient")),
+                              _f(cr.get("speed_ms")), _f(cr.get("ideal_ms")), _f(cr.get("ratio")),
                               _f(cr.get("y_m"), 3),
                               (_f(af) + (f" ({_f(m.get('area_fraction_bed_half'))})" if af is not None else "")),
                               _f(1000 * nappe["rmse"]) if nappe.get("rmse") is not None else "",
                               _f(e.get("cpu_s")), status_of(e)]
                 else:
-                    cells += [""] * 8
+                    cells += [""] * 9
                 L.append("| " + " | ".join(cells) + " |")
                 first = False
                 if gm:
