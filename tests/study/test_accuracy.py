@@ -262,13 +262,34 @@ class Battery(TempDir, unittest.TestCase):
              "note": "", "status": "ok", "cpu_s": 10.0,
              "metrics": {"surface_m": 0.5, "levels": {"0.25": {"error_pct_local": 4.9, "error_pct_rhogH": 1.2, "std_pct_rhogH": 0.3}}}},
             {"scene": "ogee60_H100", "kind": "ogee", "level": "fine", "spacing_m": 0.0025,
-             "note": "not run: about 220 CPU min estimated, over the 60 min budget"}]
+             "note": "not run: about 220 CPU min estimated, over the 60 min budget"},
+            {"scene": "ogee45_Hd", "kind": "ogee", "level": "medium", "spacing_m": 0.005,
+             "note": "", "status": "ok", "cpu_s": 74.0,
+             "metrics": {"gauges": {"head": acc.gauge_metrics(0.0547, -0.125, 0.0246, acc.Bed([[-1, -0.075], [0, -0.075]]), 0.05)},
+                         "crest_row": {"speed_ms": 0.64, "ideal_ms": 1.0, "ratio": 0.64, "y_m": 0.0054},
+                         "area_fraction": 0.872, "area_fraction_bed_half": 0.924,
+                         "ref": {"nappe_elevation": {"rmse": 0.00727, "kind": "surface", "reference": "USACE"}},
+                         "hyd": {"discharge_coefficient": 1.86}}},
+            {"scene": "damBreak", "kind": "dambreak", "level": "medium", "spacing_m": 0.02, "note": "",
+             "status": "unstable", "reason": "left the domain box", "cpu_s": 112.0,
+             "metrics": {"Z_star": {"1": 1.5}, "t_s": [0.0, 0.1], "front_m": [1.01, 1.12], "window_s": [0.0, 1.04]}},
+            {"scene": "curvedBed_q1115", "kind": "curved", "level": "coarse", "spacing_m": 0.04, "note": "",
+             "status": "ok", "cpu_s": 22.5,
+             "metrics": {"upstream_depth": {"depth_m": 0.4776, "paper_m": 0.447, "theory_m": 0.4593,
+                                            "error_pct_paper": 6.8, "error_pct_theory": 4.0}}}]
         md, rows = acc.render(entries, {"variant": "x", "sets": {}, "levels": ["medium"],
                                         "budget_cpu_s": 3600, "wcmps": "wcmps", "date": "now",
                                         "load_average": (1.0, 1.0, 1.0)})
         self.assertIn("+4.9", md)
         self.assertIn("not run: about 220 CPU min", md)
         self.assertIn("hydrostatic.p_error_local@0.25", [r["quantity"] for r in rows])
+        self.assertIn("| ogee45_Hd | 0.005 | head | -0.125 | 0.0547 |", md)
+        self.assertIn("| 7.27 |", md)                    # nappe RMSE in mm
+        self.assertIn("measured on the frames before it (to t = 1.04 s)", md)
+        self.assertIn("+6.8", md)
+        q = {r["quantity"]: r for r in rows}
+        self.assertAlmostEqual(q["ogee.nappe_rmse"]["value"], 0.00727)
+        self.assertAlmostEqual(q["curved.upstream_depth_vs_theory"]["reference"], 0.4593)
 
 
 class Files(TempDir, unittest.TestCase):
