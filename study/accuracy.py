@@ -74,6 +74,12 @@ BATTERY = [
     ("curvedBed_q1115", "curved", ("coarse", "medium")),
     ("curvedBed_q0375", "curved", ("coarse", "medium")),
 ]
+# Overrides the battery itself puts on a scene's runs (before --set's): the hydrostatic
+# tank writes a frame every 0.025 s (20 in its last 0.5 s, not commensurate with its
+# acoustic period 4 H / c0 = 0.065 s) instead of the case's 0.1 s, so that the time mean and
+# the std of the particle pressures are not those of 5 aliased samples.
+BATTERY_SETS = {"hydrostatic": {"time.output_interval": "0.025"}}
+
 # CPU seconds of the medium level, one thread, on this project's 2-core machine (measured
 # 2026-12-16 on commit 5ae18df's solver with other work beside it; ogee60 from the issue's
 # 25-30 min; curved beds from their coarse runs x 8), for the budget's estimates only;
@@ -450,7 +456,8 @@ def specs(plan_rows, sets, results):
         if not run:
             continue
         scene = load_scene(scene_name)
-        spec = RunSpec(scene, "mps", level, name=run_name(level, sets), sets=dict(sets))
+        all_sets = dict(BATTERY_SETS.get(scene_name, {}), **sets)
+        spec = RunSpec(scene, "mps", level, name=run_name(level, all_sets), sets=all_sets)
         items.append((spec, results / scene_name / "runs" / spec.name))
     return items
 

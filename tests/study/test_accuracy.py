@@ -239,6 +239,15 @@ class Battery(TempDir, unittest.TestCase):
         self.assertNotEqual(d, d0)
         self.assertIn("mps.beta=0.9", spec.inputs(Context(wcmps=__file__, compare=__file__))["sets"])
 
+    def test_battery_sets_come_before_the_users(self):
+        row = [("hydrostatic", "hydrostatic", "fine", True, "")]
+        (spec, d), = acc.specs(row, {}, self.tmp)
+        self.assertEqual(spec.sets["time.output_interval"], "0.025")
+        self.assertNotEqual(spec.name, "mps_fine")     # never the plain case's folder
+        (spec2, _), = acc.specs(row, {"time.output_interval": "0.05"}, self.tmp)
+        self.assertEqual(spec2.sets["time.output_interval"], "0.05")
+        self.assertNotEqual(spec2.name, spec.name)
+
     def test_design_head_scenes(self):
         for name, hd in (("ogee45_Hd", 0.05), ("ogee60_Hd", 0.051)):
             s = load_scene(name)
