@@ -1,38 +1,48 @@
 #!/bin/bash
-# Does this OpenFOAM compute fvc::reconstruct correctly on cells that are not aligned with
-# the axes? interFoam takes its cell velocity from fvc::reconstruct, so a wrong one makes
-# every body-fitted (curved-bed) mesh blow up within a few time steps.
+# Does this potentialFoam (and so the interFoam built with it from the same source and
+# flags) compute fvc::reconstruct correctly on cells that are not aligned with the axes?
+# interFoam takes its cell velocity from fvc::reconstruct, so a wrong one makes every
+# body-fitted (curved-bed) mesh blow up within a few time steps.
 #
-# Test: uniform flow U = (1 0 0) through a straight 2D channel whose interior cells are
-# sheared (two blocks meeting along a slanted edge). potentialFoam solves for the flux and
-# sets U = fvc::reconstruct(phi), which must return (1 0 0) everywhere.
+# Test: a straight 2D channel of 40 x 5 rectangular cells (0.05 x 0.2 m), rotated by 30
+# degrees, so every face is inclined and the cells are anisotropic (sum SfHat*Sf has
+# off-diagonal terms), but the mesh is orthogonal and uniform: the potential flow
+# Phi = linear along the channel is the exact discrete solution, so potentialFoam's flux is
+# the exact uniform flux U0 . Sf (to the solver tolerance 1e-12), and U = reconstruct(phi)
+# must return U0 = (cos 30, sin 30, 0) to round-off. The old sheared-channel canary also
+# measured potentialFoam's own flux error (0.048 m/s with a correct reconstruct).
 #
-#   reconstructCanary.sh        exit 0: correct; exit 1: wrong (prints the error); 2: could not run
-# Debian 12's OpenFOAM v1912 (1912.200626-1+b1) gives |U - (1 0 0)| by about 28 m/s here (interFoam: ruinous).
+#   reconstructCanary.sh [POTENTIALFOAM]   exit 0: correct (max error < 1e-8 m/s);
+#                                          1: wrong (prints the error); 2: could not run
+# Measured: Debian 12's stock potentialFoam (1912.200626-1+b1) 27 m/s; rebuilt from the
+# source package with Debian's flags 27 m/s; with -fno-tree-vectorize (foamCases/solvers)
+# 9.3e-14 m/s.
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-command -v potentialFoam > /dev/null || { echo "reconstructCanary: no potentialFoam" >&2; exit 2; }
+pf=${1:-potentialFoam}
+command -v "$pf" > /dev/null || { echo "reconstructCanary: no potentialFoam ($pf)" >&2; exit 2; }
 d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 mkdir -p "$d/system" "$d/0" "$d/constant"
 H='FoamFile { version 2.0; format ascii; class dictionary; object'
 cat > "$d/system/blockMeshDict" <<BM
 $H blockMeshDict; }
 scale 1;
-vertices ( (0 0 0) (1 0 0) (1.4 1 0) (0 1 0) (2 0 0) (2 1 0)
-           (0 0 0.1) (1 0 0.1) (1.4 1 0.1) (0 1 0.1) (2 0 0.1) (2 1 0.1) );
-blocks ( hex (0 1 2 3 6 7 8 9) (10 10 1) simpleGrading (1 1 1)
-         hex (1 4 5 2 7 10 11 8) (10 10 1) simpleGrading (1 1 1) );
+vertices ( (0 0 0) (1.7320508075688772 1 0) (1.2320508075688772 1.8660254037844386 0)
+           (-0.5 0.8660254037844386 0)
+           (0 0 0.1) (1.7320508075688772 1 0.1) (1.2320508075688772 1.8660254037844386 0.1)
+           (-0.5 0.8660254037844386 0.1) );
+blocks ( hex (0 1 2 3 4 5 6 7) (40 5 1) simpleGrading (1 1 1) );
 edges ();
 boundary (
-  inlet { type patch; faces ((0 6 9 3)); }
-  outlet { type patch; faces ((4 5 11 10)); }
-  walls { type wall; faces ((0 1 7 6) (1 4 10 7) (3 9 8 2) (2 8 11 5)); }
-  frontAndBack { type empty; faces ((0 3 2 1) (6 7 8 9) (1 2 5 4) (7 10 11 8)); }
+  inlet { type patch; faces ((0 4 7 3)); }
+  outlet { type patch; faces ((1 2 6 5)); }
+  walls { type wall; faces ((0 1 5 4) (3 7 6 2)); }
+  frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); }
 );
 BM
 cat > "$d/system/controlDict" <<CD
 $H controlDict; }
 application potentialFoam; startFrom startTime; startTime 0; stopAt endTime; endTime 1;
-deltaT 1; writeControl timeStep; writeInterval 1; writeFormat ascii; writePrecision 10;
+deltaT 1; writeControl timeStep; writeInterval 1; writeFormat ascii; writePrecision 17;
 CD
 cat > "$d/system/fvSchemes" <<FS
 $H fvSchemes; }
@@ -49,7 +59,7 @@ SO
 cat > "$d/0/U" <<U0
 FoamFile { version 2.0; format ascii; class volVectorField; object U; }
 dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0);
-boundaryField { inlet { type fixedValue; value uniform (1 0 0); } outlet { type zeroGradient; }
+boundaryField { inlet { type fixedValue; value uniform (0.8660254037844386 0.5 0); } outlet { type zeroGradient; }
   walls { type slip; } frontAndBack { type empty; } }
 U0
 cat > "$d/0/p" <<P0
@@ -58,16 +68,17 @@ dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;
 boundaryField { inlet { type zeroGradient; } outlet { type fixedValue; value uniform 0; }
   walls { type zeroGradient; } frontAndBack { type empty; } }
 P0
-(cd "$d" && blockMesh > log.blockMesh 2>&1 && potentialFoam > log.potentialFoam 2>&1) || {
+(cd "$d" && blockMesh > log.blockMesh 2>&1 && "$pf" > log.potentialFoam 2>&1) || {
     echo "reconstructCanary: blockMesh/potentialFoam failed:" >&2; tail -5 "$d"/log.* >&2; exit 2; }
 err=$(awk '
     /^internalField/ { inside = 1; next }
     inside && /^\)/ { exit }
-    inside && /^\(.*\)$/ { gsub(/[()]/, ""); e = ($1 - 1)^2 + $2^2; if (e > m) m = e }
+    inside && /^\(.*\)$/ { gsub(/[()]/, ""); e = ($1 - 0.8660254037844386)^2 + ($2 - 0.5)^2; if (e > m) m = e }
     END { printf "%.3g", sqrt(m) }' "$d/0/U")
-if awk -v e="$err" 'BEGIN { exit !(e < 1e-3) }'; then
-    echo "reconstructCanary: ok (max |U - (1 0 0)| = $err m/s on sheared cells)"
+[ -n "$err" ] || { echo "reconstructCanary: no U written by $pf" >&2; exit 2; }
+if awk -v e="$err" 'BEGIN { exit !(e < 1e-8) }'; then
+    echo "reconstructCanary: ok (max |U - U0| = $err m/s, exact uniform flux on inclined cells; $pf)"
     exit 0
 fi
-echo "reconstructCanary: WRONG: fvc::reconstruct of a uniform flow on sheared cells is off by $err m/s"
+echo "reconstructCanary: WRONG (max |U - U0| = $err m/s, exact uniform flux on inclined cells; $pf)"
 exit 1
