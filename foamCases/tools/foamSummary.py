@@ -114,6 +114,16 @@ def main(argv):
     out["thickness_m"] = thickness
     out["discharge_target_m2s"] = q
 
+    # --- which interFoam, its canary, the mesh type (Allrun's log.solver) -------------
+    solver = {}
+    if os.path.exists(os.path.join(case, "log.solver")):
+        for line in open(os.path.join(case, "log.solver")):
+            k, _, v = line.strip().partition(" ")
+            solver[k] = v
+    out["interFoam"] = solver.get("interFoam")
+    out["canary"] = solver.get("canary")
+    out["mesh_type"] = solver.get("meshType")
+
     # --- cost ---------------------------------------------------------------------
     log = os.path.join(case, "log.interFoam")
     text = open(log).read() if os.path.exists(log) else ""
@@ -243,6 +253,9 @@ def main(argv):
     def f(v, fmt="%.5g"):
         return "-" if v is None else fmt % v
     print("summary of %s (%s)" % (name, jpath))
+    if out["interFoam"]:
+        print("  interFoam %s" % out["interFoam"])
+        print("  canary: %s; mesh %s" % (out["canary"], out["mesh_type"]))
     print("  cells %s, time steps %s, ranks %s, interFoam wall %s s (cpu %s s), ended %s"
           % (out["cells"], out["time_steps"], out["ranks"], f(out["interFoam_wall_s"], "%d"),
              f(out["interFoam_cpu_s"], "%.1f"), out["ended"]))
