@@ -21,5 +21,13 @@ add_test(NAME foam_run_damBreak COMMAND bash ${FOAM_TEST} run ${FOAM_CASES} damB
 add_test(NAME foam_run_ogee45_H100 COMMAND bash ${FOAM_TEST} run ${FOAM_CASES} ogee45_H100 0.5)
 set_tests_properties(foam_run_damBreak foam_run_ogee45_H100 PROPERTIES TIMEOUT 600)
 
+# fvc::reconstruct of an exact uniform flux on inclined cells: right with the solvers that
+# foamCases/solvers rebuilds (target openfoam_solvers), wrong with Debian's stock binary.
+add_test(NAME foam_canary
+  COMMAND bash ${FOAM_TEST} canary ${FOAM_CASES} ${CMAKE_BINARY_DIR}/openfoam)
+set_tests_properties(foam_canary PROPERTIES TIMEOUT 120)
+
 get_property(foam_tests DIRECTORY PROPERTY TESTS)
-set_tests_properties(${foam_tests} PROPERTIES SKIP_RETURN_CODE 77 LABELS foam)
+# WCMPS_BUILD_DIR: Allrun (in the tests' temporary copies) finds <build>/openfoam/bin there.
+set_tests_properties(${foam_tests} PROPERTIES SKIP_RETURN_CODE 77 LABELS foam
+  ENVIRONMENT "WCMPS_BUILD_DIR=${CMAKE_BINARY_DIR}")

@@ -6,7 +6,12 @@
 #                                           case parameters == mpsCases/*.toml
 #   foam_test.sh mesh  FOAMCASES CASE       every mesh level (and mesh type) builds and
 #                                           passes checkMesh; cartesian meshes axis-aligned
-#   foam_test.sh run   FOAMCASES CASE T     coarse run to T s: 'End', continuity, water balance
+#   foam_test.sh run   FOAMCASES CASE T     coarse run to T s: 'End', continuity, water balance;
+#                                           body-fitted when the rebuilt solvers are there
+#   foam_test.sh canary FOAMCASES SOLVERS   the reconstruct canary passes with the rebuilt
+#                                           potentialFoam (SOLVERS/bin) and fails with the
+#                                           stock one; skipped (77) when the rebuilt solvers
+#                                           could not be built (SOLVERS/status says why)
 # Exit 77 (ctest: skipped) when OpenFOAM is not installed.
 set -u
 what=$1; foam=$(cd "$2" && pwd); shift 2
@@ -71,12 +76,44 @@ run)
     fi
     cat log.Allrun
     echo "Allrun took $((SECONDS - t0)) s"
+    # With the rebuilt solvers built, a curved-bed case must have run body-fitted.
+    if [ -n "${WCMPS_BUILD_DIR:-}" ] && grep -qs '^built' "$WCMPS_BUILD_DIR/openfoam/status" \
+        && ! grep -q '^caseCurvedBed=no' Allrun && ! grep -q '^meshType bodyFitted' log.solver; then
+        echo "FAIL: the rebuilt solvers are built but the case did not run body-fitted:"
+        cat log.solver; exit 1
+    fi
     tail -n 3 log.interFoam | grep -q '^End' || { echo "FAIL: interFoam did not end"; exit 1; }
     # Water balance: volume change vs the integrated boundary fluxes, to 1e-5 of the water
     # volume (measured: ~1e-7); continuity 'sum local' below 1e-2 (a blow-up gives > 1).
     "$py" "$foam/tools/foamSummary.py" . --check-balance 1e-5 --check-continuity 1e-2 \
         > log.check 2>&1; rc=$?
     grep -E "check|CHECK" log.check
+    exit $rc
+    ;;
+canary)
+    needFoam
+    solvers=$1
+    status=$(cat "$solvers/status" 2>/dev/null || echo "no $solvers/status (target openfoam_solvers not built)")
+    echo "rebuilt solvers: $status"
+    case $status in
+        built*) ;;
+        unavailable*) echo "SKIPPED: the fixed solvers are not built ($status); Allrun falls back to"
+                      echo "         the stock interFoam and the cartesian (staircase) meshes"; exit 77 ;;
+        *) echo "FAIL: the fixed solvers did not build"; exit 1 ;;
+    esac
+    rc=0
+    "$foam/tools/reconstructCanary.sh" "$solvers/bin/potentialFoam"; crc=$?
+    [ $crc -eq 0 ] || { echo "FAIL: the canary fails with the rebuilt potentialFoam (exit $crc)"; rc=1; }
+    stock=$(command -v potentialFoam)
+    if [ -n "$stock" ]; then
+        "$foam/tools/reconstructCanary.sh" "$stock"; src=$?
+        case $src in
+            1) echo "ok: the canary detects the stock binary's wrong fvc::reconstruct" ;;
+            0) echo "FAIL: the stock $stock passes the canary: either Debian fixed it (then the"
+               echo "      rebuild is no longer needed) or the canary no longer detects the bug"; rc=1 ;;
+            *) echo "FAIL: the canary could not run the stock $stock (exit $src)"; rc=1 ;;
+        esac
+    fi
     exit $rc
     ;;
 *)
