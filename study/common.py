@@ -20,6 +20,18 @@ def wcmps_exe():
     return Path(os.environ.get("WCMPS_EXE", build_dir() / "bin" / "wcmps"))
 
 
+def foam_solvers_dir():
+    """The rebuilt interFoam/potentialFoam (foamCases/solvers): $WCMPS_FOAM_SOLVERS ("stock":
+    none), else <build>/openfoam/bin when it holds both; None: the stock ones on PATH."""
+    d = os.environ.get("WCMPS_FOAM_SOLVERS")
+    if d == "stock":
+        return None
+    d = Path(d) if d else build_dir() / "openfoam" / "bin"
+    if (d / "interFoam").is_file() and (d / "potentialFoam").is_file():
+        return d.resolve()
+    return None
+
+
 def compare_exe():
     """The comparison tool: $MPSVOF_COMPARE, else <build>/bin/mpsvof-compare."""
     return Path(os.environ.get("MPSVOF_COMPARE", build_dir() / "bin" / "mpsvof-compare"))

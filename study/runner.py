@@ -25,7 +25,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .common import (ROOT, compare_exe, file_sha256, json_sha256, nice_prefix,
-                     openfoam_version, read_json, tree_sha256, wcmps_exe, write_json)
+                     openfoam_version, read_json, tree_sha256, wcmps_exe, write_json,
+                     foam_solvers_dir)
 from .scenes import FOAM_LEVELS, LEVELS, Scene
 
 RUN_JSON = "run.json"
@@ -46,10 +47,15 @@ class Context:
     wcmps: Path = None
     compare: Path = None
     nice: list = field(default_factory=nice_prefix)
+    # interFoam and potentialFoam rebuilt by foamCases/solvers (a folder holding both), or
+    # None for the stock ones on PATH (foam_solvers_dir())
+    foam_solvers: Path = None
 
     def __post_init__(self):
         self.wcmps = Path(self.wcmps or wcmps_exe())
         self.compare = Path(self.compare or compare_exe())
+        if self.foam_solvers is None:
+            self.foam_solvers = foam_solvers_dir()
 
     def snapshot(self, folder):
         folder = Path(folder)
@@ -64,7 +70,28 @@ class Context:
                 shutil.copy2(exe, tmp)
                 os.replace(tmp, dst)
             setattr(self, attr, dst)
+        if self.foam_solvers is not None:
+            exes = [self.foam_solvers / "interFoam", self.foam_solvers / "potentialFoam"]
+            sha = json_sha256([file_sha256(e) for e in exes])[:16]
+            dst = folder / f"foam-solvers-{sha}"
+            if not dst.exists():
+                tmp = dst.with_name(dst.name + ".tmp")
+                shutil.rmtree(tmp, ignore_errors=True)
+                tmp.mkdir()
+                for e in exes:
+                    shutil.copy2(e, tmp / e.name)
+                st = self.foam_solvers.parent / "status"
+                if st.is_file():
+                    shutil.copy2(st, tmp / "status")
+                os.replace(tmp, dst)
+            self.foam_solvers = dst
         return self
+
+    def interfoam_id(self):
+        """What identifies the interFoam of the VOF runs: the rebuilt one's sha256, or "stock"."""
+        if self.foam_solvers is None:
+            return "stock"
+        return "rebuilt:" + file_sha256(self.foam_solvers / "interFoam")
 
 
 @dataclass
@@ -102,6 +129,8 @@ class RunSpec:
             out += f"_T{self.end_time:g}"
         if self.threads != 1:
             out += f"_np{self.threads}"
+        if self.method == "vof" and self.sets.get("meshType") == "cartesian":
+            out += "_cartesian"
         return out
 
     @property
@@ -134,7 +163,7 @@ class RunSpec:
         return dict(common, case=str(foam), case_sha=tree_sha256(foam, skip=_foam_generated),
                     tools_sha=tree_sha256(foam.parent / "tools", skip=_pycache),
                     sets=sorted(f"{k}={v}" for k, v in self.sets.items()),
-                    openfoam=openfoam_version())
+                    openfoam=openfoam_version(), interfoam=ctx.interfoam_id())
 
     def key(self, ctx):
         return json_sha256(self.inputs(ctx))
@@ -437,7 +466,8 @@ def apply_foam_sets(case, sets):
                 f.write(f"\n// scripts/study override\n{key:<15} {float(sets[key])!r};\n")
 
 
-ALLRUN_OPTIONS = {"maxCo": "-maxCo", "turbulence": "-turbulence", "writeInterval": "-writeInterval"}
+ALLRUN_OPTIONS = {"maxCo": "-maxCo", "turbulence": "-turbulence", "writeInterval": "-writeInterval",
+                  "meshType": "-meshType"}
 
 
 def _run_vof(spec, run_dir, ctx):
@@ -453,7 +483,8 @@ def _run_vof(spec, run_dir, ctx):
     for k, opt in ALLRUN_OPTIONS.items():
         if k in spec.sets:
             cmd += [opt, str(spec.sets[k])]
-    env = dict(os.environ, FOAMCASES_TOOLS=str((spec.scene.foam_case.parent / "tools").resolve()))
+    env = dict(os.environ, FOAMCASES_TOOLS=str((spec.scene.foam_case.parent / "tools").resolve()),
+               WCMPS_FOAM_SOLVERS=str(ctx.foam_solvers) if ctx.foam_solvers else "stock")
     (run_dir / "command.txt").write_text("cd case && " + " ".join(_quote(c) for c in cmd) + "\n")
     m = measure(cmd, cwd=case, log_path=run_dir / "log.txt", env=env, timeout_s=spec.timeout_s)
     info = parse_interfoam_log(case / "log.interFoam")
@@ -498,6 +529,8 @@ def _run_vof(spec, run_dir, ctx):
         "discharge_target": summ.get("discharge_target_m2s"),
         "water_balance_error": (summ.get("water_balance") or {}).get("error_rel_throughflow"),
         "continuity_max": summ.get("continuity_sum_local_max"), "step_wall_s": wall_times,
+        "mesh_type": summ.get("mesh_type"), "interFoam": summ.get("interFoam"),
+        "canary": summ.get("canary"),
         "levels": {k: v.get("surface_mean_m") for k, v in (summ.get("levels") or {}).items()}}
     return rec
 

@@ -85,11 +85,12 @@ def row_of(rec, ref_cmp, other_cmp, other, scene):
 
 
 def run_study(scene, levels, methods, np_=1, jobs=1, end_time=None, results=None,
-              force=False, plots=True, log=print, ctx=None, timeout_s=None):
+              force=False, plots=True, log=print, ctx=None, timeout_s=None, vof_mesh=None):
     results = Path(results or results_root()) / scene.name
     results.mkdir(parents=True, exist_ok=True)
     ctx = ctx or Context().snapshot(results.parent / ".bin")
-    specs = specs_for(scene, levels, methods, np_, end_time, timeout_s=timeout_s)
+    sets = {"vof": {"meshType": vof_mesh}} if vof_mesh else None
+    specs = specs_for(scene, levels, methods, np_, end_time, sets=sets, timeout_s=timeout_s)
     t0 = time.time()
     records = run_many([(s, results / "runs" / s.name) for s in specs], ctx, jobs, force, log)
     t_runs = time.time() - t0
@@ -168,6 +169,10 @@ def main(argv=None):
     ap.add_argument("--end-time", type=float, help="simulated end time (default: the case's)")
     ap.add_argument("--timeout", type=float, help="wall-clock limit per run [s]")
     ap.add_argument("--results", help="results folder (default results/)")
+    ap.add_argument("--vof-mesh", choices=("cartesian", "bodyFitted"),
+                    help="interFoam mesh type (Allrun -meshType): default body-fitted where the "
+                         "reconstruct canary passes (the rebuilt solvers), else cartesian; "
+                         "cartesian runs are named vof_<level>_cartesian")
     ap.add_argument("--force", action="store_true", help="rerun even what the cache holds")
     ap.add_argument("--no-plots", action="store_true", help="no comparison plots (tables only)")
     a = ap.parse_args(argv)
@@ -197,7 +202,8 @@ def main(argv=None):
 
     try:
         rows, meta = run_study(scene, levels, methods, a.np, a.jobs, a.end_time, a.results,
-                               a.force, not a.no_plots, log, timeout_s=a.timeout)
+                               a.force, not a.no_plots, log, timeout_s=a.timeout,
+                               vof_mesh=a.vof_mesh)
     except KeyboardInterrupt:
         kill_all()
         print("study: interrupted; finished runs are kept and will be reused", file=sys.stderr)
