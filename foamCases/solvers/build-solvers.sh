@@ -38,7 +38,7 @@ unavailable() {
         echo "build-solvers: NOT building the fixed interFoam/potentialFoam: $*"
         echo "  foamCases fall back to Debian's stock /usr/bin/interFoam (wrong"
         echo "  fvc::reconstruct on sheared cells: staircase meshes only), and the test"
-        echo "  foam_canary_fixed is skipped. Fix: scripts/deps (needs Debian's archive)."
+        echo "  foam_canary is skipped. Fix: scripts/deps (needs Debian's archive)."
         echo "========================================================================"
     } >&2
     exit 0
