@@ -107,6 +107,15 @@ for l in /usr/lib/lib*.so; do
     [ -e "$FOAM_LIBBIN/$n" ] || ln -s "$l" "$FOAM_LIBBIN/$n"
 done
 
+# wmake does not track flags: objects built with other flags (or another dpkg-buildflags)
+# are removed first.
+flags="$(dpkg-buildflags --get CXXFLAGS | sed "s/-ffile-prefix-map=[^ ]*//") ${FOAM_EXTRA_CXXFLAGS:-}"
+if [ "$(cat "$tree/.flags.$variant" 2>/dev/null)" != "$flags" ]; then
+    rm -rf "$tree/build/$WM_OPTIONS" "$FOAM_APPBIN"
+    mkdir -p "$FOAM_APPBIN"
+    echo "$flags" > "$tree/.flags.$variant"
+fi
+
 log=$out/log.build.$variant
 : > "$log"
 (cd "$WM_DIR/src" && ./Allmake) >> "$log" 2>&1 || fail "wmake/src Allmake ($log)"
