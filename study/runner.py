@@ -84,7 +84,7 @@ class Context:
                 if st.is_file():
                     shutil.copy2(st, tmp / "status")
                 os.replace(tmp, dst)
-            self.foam_solvers = dst
+            self.foam_solvers = dst.resolve()
         return self
 
     def interfoam_id(self):
@@ -484,7 +484,7 @@ def _run_vof(spec, run_dir, ctx):
         if k in spec.sets:
             cmd += [opt, str(spec.sets[k])]
     env = dict(os.environ, FOAMCASES_TOOLS=str((spec.scene.foam_case.parent / "tools").resolve()),
-               WCMPS_FOAM_SOLVERS=str(ctx.foam_solvers) if ctx.foam_solvers else "stock")
+               WCMPS_FOAM_SOLVERS=str(Path(ctx.foam_solvers).resolve()) if ctx.foam_solvers else "stock")
     (run_dir / "command.txt").write_text("cd case && " + " ".join(_quote(c) for c in cmd) + "\n")
     m = measure(cmd, cwd=case, log_path=run_dir / "log.txt", env=env, timeout_s=spec.timeout_s)
     info = parse_interfoam_log(case / "log.interFoam")

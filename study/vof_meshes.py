@@ -35,6 +35,14 @@ def num(r, *keys):
     return None
 
 
+def pick(r, prefix, suffix):
+    """The first column prefix*suffix of a row (the curve names differ by scene)."""
+    for k in sorted(r or {}):
+        if k.startswith(prefix) and k.endswith(suffix) and r[k] not in (None, ""):
+            return float(r[k])
+    return None
+
+
 def fmt(v, spec):
     return "–" if v is None else format(v, spec)
 
@@ -67,14 +75,14 @@ def main(argv=None):
                 s = summary(folder, scene, r["run"])
                 c = num(r, "hyd.discharge_coefficient")
                 hy = fmt(c, ".3f") if c is not None else fmt(num(r, "hyd.upstream_depth_m"), ".4f")
-                surf = num(r, "ref.nappe.rmse", "ref.surface.rmse")
+                surf = pick(r, "ref.", "_elevation.rmse")
                 bal = (s.get("water_balance") or {}).get("error_rel_throughflow")
                 out.append("| " + " | ".join([
                     scene, level, label, r.get("size") or "–", r.get("steps") or "–",
                     fmt(num(r, "cpu_s"), ".0f"), hy,
                     fmt(surf * 1e3 if surf is not None else None, ".1f"),
-                    fmt(num(r, "ref.bed.rmse"), ".0f"),
-                    fmt(num(r, "self.crest.rmse"), ".3f"),
+                    fmt(pick(r, "ref.bed", ".rmse"), ".0f"),
+                    fmt(pick(r, "self.crest", ".rmse"), ".3f"),
                     fmt(bal, ".2g"),
                     f"{fmt(s.get('discharge_in_m2s'), '.4f')} / {fmt(s.get('discharge_out_m2s'), '.4f')}",
                     r.get("status", "")]) + " |")
