@@ -61,7 +61,7 @@ def main(argv=None):
     ap.add_argument("--stair", default="results-cartesian")
     ap.add_argument("scenes", nargs="+")
     a = ap.parse_args(argv)
-    out = ["| scene | level | mesh | cells | steps | CPU [s] | C or upstream depth [m] | "
+    out = ["| scene | level | mesh | cells | steps | CPU [s] | C (upstream head [m]) or upstream depth [m] | "
            "surface RMSE vs ref [mm] | bed p RMSE vs stand-in [Pa] | crest \\|u\\| self RMSE | "
            "water balance (of throughflow) | q in / out [m²/s] | status |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -74,7 +74,8 @@ def main(argv=None):
                     continue
                 s = summary(folder, scene, r["run"])
                 c = num(r, "hyd.discharge_coefficient")
-                hy = fmt(c, ".3f") if c is not None else fmt(num(r, "hyd.upstream_depth_m"), ".4f")
+                hy = (f"{fmt(c, '.3f')} (H {fmt(num(r, 'hyd.head_m'), '.4f')})" if c is not None
+                      else fmt(num(r, "hyd.upstream_depth_m"), ".4f"))
                 surf = pick(r, "ref.", "_elevation.rmse")
                 bal = (s.get("water_balance") or {}).get("error_rel_throughflow")
                 out.append("| " + " | ".join([
