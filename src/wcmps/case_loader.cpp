@@ -59,7 +59,9 @@ void readMps(TableReader t, CaseConfig& c) {
   c.wallLayout = t.string("wall_layout", paper ? "bed_line" : "geometry", {"geometry", "bed_line"}) == "bed_line"
                      ? WallLayout::BedLine
                      : WallLayout::Geometry;
-  c.wallPressure = t.string("wall_pressure", paper ? "eos" : "eos", {"eos", "extrapolated"}) == "extrapolated"
+  // "eos" in both presets: "extrapolated" is better on the 45 deg ogee at 5 and 2.5 mm and
+  // worse at 10 mm (mpsCases/README.md), and not yet measured on the other scenes.
+  c.wallPressure = t.string("wall_pressure", "eos", {"eos", "extrapolated"}) == "extrapolated"
                        ? WallPressure::Extrapolated
                        : WallPressure::Eos;
   const std::string form = t.string("pressure_gradient", "symmetric", {"symmetric", "min", "difference"});
