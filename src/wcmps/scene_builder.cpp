@@ -135,14 +135,16 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
         place(q);
       }
     }
-  // The lattice: nodes (shift 0) or cell centres (shift 1/2) of the case's lattice,
-  // those whose cell lies inside the block, and far enough from every wall: a spacing
-  // less the gap kMinWallGap keeps past the fitted rows, or the half cell alone.
+  // The lattice: nodes (shift 0) or cell centres (shift 1/2) of the case's lattice
+  // inside the block (a block whose sides lie on lattice nodes is filled with exactly
+  // its cells; otherwise each side is rounded to the nearest cell boundary), far enough
+  // from every wall: a spacing less the gap kMinWallGap keeps past the fitted rows, or
+  // the half cell alone.
   const double minDistance = fittedLayers > 0 ? (fittedLayers - shift + kMinWallGap) * dl
                              : shift > 0.0    ? (shift - 1e-6) * dl
                                               : kMinWallGap * dl;
   const Vec2 origin = c.latticeOrigin + Vec2::Constant(shift * dl);
-  const Vec2 lo = block.min + Vec2::Constant(shift * dl), hi = block.max - Vec2::Constant(shift * dl);
+  const Vec2 lo = block.min, hi = block.max;
   const auto firstIndex = [&](double v, double o) { return static_cast<long>(std::ceil((v - o) / dl - 1e-9)); };
   const auto lastIndex = [&](double v, double o) { return static_cast<long>(std::floor((v - o) / dl + 1e-9)); };
   const long i0 = firstIndex(lo.x(), origin.x()), i1 = lastIndex(hi.x(), origin.x());
@@ -162,7 +164,17 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
   for (std::size_t i = first; i < ps.size(); ++i) {
     double bed = block.min.y();
     if (c.bed && ps.x[i] >= c.bed->xMin() && ps.x[i] <= c.bed->xMax()) bed = std::max(bed, c.bed->bedHeight(ps.x[i]));
-    ps.y[i] = squeeze.height(ps.y[i], std::min(bed, ps.y[i]), surface);
+    const double squeezed = squeeze.height(ps.y[i], std::min(bed, ps.y[i]), surface);
+    // Beside a convex corner over a deep pool (the 60 deg ogee's face top, 0.43 m of water
+    // under it) the column's squeeze, up to 0.2 dl, moves a fitted row straight down into
+    // the corner's half cell (measured 0.39 dl from the wall line). In the geometry layout
+    // such a particle keeps its place; the paper's layout, a spacing off, is left as it was.
+    if (shift > 0.0) {
+      const Vec2 here = ps.position(i), there(ps.x[i], squeezed);
+      const double after = fluidSideDistance(c.walls, there);
+      if (after < (shift - 0.05) * dl && after < fluidSideDistance(c.walls, here)) continue;
+    }
+    ps.y[i] = squeezed;
   }
 }
 

@@ -7,7 +7,8 @@
 //    offset curve is resampled; where a convex wall folds the offset onto itself the
 //    folded points are dropped);
 //  - fluid blocks fill the lattice (origin + (i + s, j + s) dl) on the fluid side of
-//    the walls: every cell inside the block and behind no wall (Geometry), or every
+//    the walls: every cell whose centre lies inside the block and behind no wall
+//    (Geometry; a side off the lattice nodes rounds to the nearest cell), or every
 //    node at least 0.75 dl from a wall (BedLine);
 //  - the open boundaries add their inlet layers and the storage pool (boundaries/).
 #pragma once
