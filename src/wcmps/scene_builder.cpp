@@ -145,8 +145,12 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
                                               : kMinWallGap * dl;
   const Vec2 origin = c.latticeOrigin + Vec2::Constant(shift * dl);
   const Vec2 lo = block.min, hi = block.max;
-  const auto firstIndex = [&](double v, double o) { return static_cast<long>(std::ceil((v - o) / dl - 1e-9)); };
-  const auto lastIndex = [&](double v, double o) { return static_cast<long>(std::floor((v - o) / dl + 1e-9)); };
+  // Nodes on a side are taken; a cell centre exactly on a side is not (a side on a
+  // half node, such as an inlet at x = -2.02 m with dl = 0.04 m, would otherwise put a
+  // fluid particle half a spacing from the buffer's first column).
+  const double tie = shift > 0.0 ? -1e-9 : 1e-9;
+  const auto firstIndex = [&](double v, double o) { return static_cast<long>(std::ceil((v - o) / dl - tie)); };
+  const auto lastIndex = [&](double v, double o) { return static_cast<long>(std::floor((v - o) / dl + tie)); };
   const long i0 = firstIndex(lo.x(), origin.x()), i1 = lastIndex(hi.x(), origin.x());
   const long j0 = firstIndex(lo.y(), origin.y()), j1 = lastIndex(hi.y(), origin.y());
   for (long j = j0; j <= j1; ++j)
