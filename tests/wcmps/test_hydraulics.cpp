@@ -10,7 +10,8 @@
 // the test tells the two apart; on the curved bed the two differ by less than the
 // run-to-run noise at 40 mm (below), so only the default is bounded. Measured on this
 // machine (one thread):
-//   ogee45 coarse: C = 1.871 default, 1.676 paper (WES about 2.27 at this H_e/H_d);
+//   ogee45 coarse: C = 1.87-1.90 default (runs differing only in the start), 1.676 paper
+//   (WES about 2.27 at this H_e/H_d);
 //   curved bed coarse: upstream depth 0.4728 m default, 0.4832 m paper (0.447 measured).
 #include "test_support.hpp"
 #include "wcmps/geometry/bed_curve.hpp"
@@ -62,8 +63,9 @@ TEST(Hydraulics, Ogee45CoarseDischargeCoefficient) {
   const double cPaper =
       dischargeCoefficient(meanSurface("ogee45_H100", {"particles.spacing=0.01", "mps.scheme=\"paper\""}, gauge, 2.0), q, weirHeight);
   std::printf("[ ogee45 coarse ] C = %.3f default, %.3f paper\n", cDefault, cPaper);
-  // Bound: 1.80, between the two measured values (1.871, 1.676; 1.887 without the
-  // inlet's start ramp) with 0.07 of margin to the default's.
+  // Bound: 1.80, between the measured values (default 1.871 / 1.887 / 1.898 with and
+  // without the inlet's start ramp and the corner guard of the squeeze; paper 1.676),
+  // 0.07 or more of margin to the default's.
   EXPECT_GT(cDefault, 1.80);
   EXPECT_LT(cPaper, 1.80) << "the paper's layout no longer loses the half spacing of head: redo this bound";
 }
