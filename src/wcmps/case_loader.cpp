@@ -59,8 +59,9 @@ void readMps(TableReader t, CaseConfig& c) {
   c.wallLayout = t.string("wall_layout", paper ? "bed_line" : "geometry", {"geometry", "bed_line"}) == "bed_line"
                      ? WallLayout::BedLine
                      : WallLayout::Geometry;
-  // "eos" in both presets: "extrapolated" is better on the 45 deg ogee at 5 and 2.5 mm and
-  // worse at 10 mm (mpsCases/README.md), and not yet measured on the other scenes.
+  // "eos" in both presets: "extrapolated" is better on every flowing scene of the accuracy
+  // battery at the case files' spacing but makes the still tank's pressure 3-5 x noisier
+  // (README, "The WC-MPS scheme").
   c.wallPressure = t.string("wall_pressure", "eos", {"eos", "extrapolated"}) == "extrapolated"
                        ? WallPressure::Extrapolated
                        : WallPressure::Eos;
