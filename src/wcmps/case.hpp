@@ -39,6 +39,12 @@ enum class WallLayout { Geometry, BedLine };
 //    in the spirit of Adami, Hu & Adams 2012); 0 with no fluid neighbour.
 enum class WallPressure { Eos, Extrapolated };
 
+// Negative pressure from the equation of state (20).
+//  Zero: clipped to zero everywhere (the paper's WC-MPS).
+//  Keep: kept everywhere.
+//  Interior: kept where no free-surface particle lies within r_e (surface_tension_clip.hpp).
+enum class Tension { Zero, Keep, Interior };
+
 // The paper's scheme and the project's default, as presets of the keys above.
 enum class Scheme { Default, Paper };
 
@@ -138,6 +144,13 @@ struct CaseConfig {
   Scheme scheme = Scheme::Default;
   WallLayout wallLayout = WallLayout::Geometry;
   WallPressure wallPressure = WallPressure::Eos;
+  Tension tension = Tension::Zero;  // also sets eos.clampNegative (Zero)
+  double tensionFloorFraction = 0.0;  // tension limited to this x rho0 U_max^2 (0: no limit)
+  double surfaceAsymmetry = 0.0;     // free_surface.hpp; 0: eq. (22) alone
+  bool wallForceNormal = false;      // pressure_term.hpp
+  bool shifting = false;             // particle_shifting.hpp
+  double shiftingCoefficient = 2.0;  // A of particle_shifting.hpp
+  bool shiftingVelocityCorrection = true;
 
   // equation of state (c0 resolved from c0 or u_max x ratio)
   EquationOfState eos;
@@ -168,6 +181,10 @@ struct CaseConfig {
   // lattice is shifted off the lattice nodes: 1/2 for the Geometry layout, 0 for BedLine.
   [[nodiscard]] double cellShift() const noexcept { return wallLayout == WallLayout::Geometry ? 0.5 : 0.0; }
   [[nodiscard]] double reLaplacianMetres() const noexcept { return reLaplacian * spacing; }
+  // The case's largest flow speed: eos.u_max, or c0 over the sound-speed ratio.
+  [[nodiscard]] double flowSpeedScale() const noexcept {
+    return uMax ? *uMax : eos.c0 / soundSpeedRatio.value_or(10.0);
+  }
 };
 
 }  // namespace wcmps

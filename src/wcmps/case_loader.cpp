@@ -69,7 +69,17 @@ void readMps(TableReader t, CaseConfig& c) {
   c.gradientForm = form == "min"        ? PressureGradientForm::Minimum
                    : form == "symmetric" ? PressureGradientForm::Symmetric
                                          : PressureGradientForm::Difference;
-  c.eos.clampNegative = t.string("negative_pressure", "zero", {"zero", "keep"}) == "zero";
+  const std::string tension = t.string("negative_pressure", "zero", {"zero", "keep", "interior"});
+  c.tension = tension == "keep" ? Tension::Keep : tension == "interior" ? Tension::Interior : Tension::Zero;
+  c.eos.clampNegative = c.tension == Tension::Zero;
+  c.tensionFloorFraction = t.number("tension_floor", 0.0);
+  c.surfaceAsymmetry = t.number("surface_asymmetry", 0.0);
+  // "normal" by default: the pairwise wall term brakes water sliding along a wall
+  // (pressure_term.hpp; mpsCases/README.md, "The wall force").
+  c.wallForceNormal = t.string("wall_force", paper ? "pairwise" : "normal", {"pairwise", "normal"}) == "normal";
+  c.shifting = t.string("shifting", "none", {"none", "fickian"}) == "fickian";
+  c.shiftingCoefficient = t.positive("shifting_coefficient", 2.0);
+  c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", true);
   const double reMax = std::max(c.reDensity, c.reLaplacian);
   const long needed = static_cast<long>(std::ceil(reMax - 1e-9)) - 1;
   c.dummyLayers = static_cast<int>(t.integer("dummy_layers", 0, 10, needed));
@@ -284,6 +294,8 @@ CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::v
   readTurbulence(top.table("turbulence"), c);
   readMps(top.table("mps"), c);
   readEos(top.table("eos"), c);
+  const double U = c.flowSpeedScale();
+  c.eos.tensionFloor = c.tensionFloorFraction * c.density * U * U;
   readTime(top.table("time"), c);
   readWalls(top.tableArray("walls"), c);
   readBed(top.table("bed"), c);

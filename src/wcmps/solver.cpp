@@ -1,6 +1,8 @@
 #include "wcmps/solver.hpp"
 
+#include "wcmps/physics/particle_shifting.hpp"
 #include "wcmps/physics/pressure_term.hpp"
+#include "wcmps/physics/surface_tension_clip.hpp"
 #include "wcmps/physics/wall_pressure.hpp"
 #include "wcmps/scene_builder.hpp"
 
@@ -62,6 +64,7 @@ std::optional<Instability> Solver::step() {
   predict();
   numberDensityAndPressure();
   auto failure = correct();
+  if (!failure && config_.shifting) shift();
   time_ += dt_.dt;
   ++steps_;
   if (!failure) applyBoundaries();
@@ -106,7 +109,8 @@ void Solver::predict() {
 
 void Solver::numberDensityAndPressure() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::NumberDensity)]);
-  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta);
+  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta, config_.surfaceAsymmetry);
+  if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
   if (config_.wallPressure == WallPressure::Extrapolated)
     extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative);
   runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
@@ -115,7 +119,7 @@ void Solver::numberDensityAndPressure() {
 std::optional<Instability> Solver::correct() {
   {
     PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Pressure)]);
-    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.gradientForm, scratch_);
+    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.gradientForm, config_.wallForceNormal, scratch_);
   }
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Correction)]);
   const auto count = static_cast<long>(grid_.activeCount());
@@ -156,6 +160,12 @@ std::optional<Instability> Solver::correct() {
   else
     bad.reason = "left the domain box";
   return bad;
+}
+
+void Solver::shift() {
+  PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Shifting)]);
+  const ShiftingSettings settings{true, config_.shiftingCoefficient, config_.flowSpeedScale(), config_.shiftingVelocityCorrection};
+  shiftParticles(particles_, neighbours_, constants_, settings, dt_.dt, scratch_);
 }
 
 std::optional<Instability> Solver::checkWalls() {

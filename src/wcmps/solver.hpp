@@ -40,9 +40,9 @@ struct SolverState {
   OpenBoundaries::State boundaries;
 };
 
-enum class Phase { Neighbours, Prediction, NumberDensity, Pressure, Correction, Boundaries, WallCheck, Count };
+enum class Phase { Neighbours, Prediction, NumberDensity, Pressure, Correction, Shifting, Boundaries, WallCheck, Count };
 inline constexpr std::array<const char*, static_cast<std::size_t>(Phase::Count)> kPhaseNames{
-    "neighbours", "prediction", "number_density", "pressure", "correction", "boundaries", "wall_check"};
+    "neighbours", "prediction", "number_density", "pressure", "correction", "shifting", "boundaries", "wall_check"};
 
 class Solver {
  public:
@@ -82,6 +82,7 @@ class Solver {
   void numberDensityAndPressure(); // (5), (20), (22)
   std::optional<Instability> correct();  // (17) and the per-particle stability checks
   std::optional<Instability> checkWalls();
+  void shift();  // particle shifting, after the correction (particle_shifting.hpp)
   void applyBoundaries();          // inflow buffer, outflow, recycling (method §4)
   void chooseTimeStep();           // (21) and the viscous / acceleration bounds
 

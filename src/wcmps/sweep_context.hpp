@@ -23,13 +23,15 @@ struct Scratch {
   std::vector<double> ax, ay;  // prediction: viscous + gravity acceleration
   std::vector<double> px, py;  // correction: pressure acceleration
   std::vector<double> nuEff;   // molecular + eddy viscosity, m^2/s
+  std::vector<double> shiftX, shiftY;  // particle shifting, m
+  std::vector<double> shiftU, shiftV;  // its velocity correction, m/s
   [[nodiscard]] std::size_t bytes() const noexcept {
     std::size_t total = 0;
-    for (const auto* a : {&ax, &ay, &px, &py, &nuEff}) total += a->capacity() * sizeof(double);
+    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV}) total += a->capacity() * sizeof(double);
     return total;
   }
   void resize(std::size_t n) {
-    for (auto* a : {&ax, &ay, &px, &py, &nuEff}) a->resize(n);
+    for (auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV}) a->resize(n);
   }
 };
 

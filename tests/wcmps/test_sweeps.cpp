@@ -11,6 +11,7 @@
 #include "wcmps/physics/viscous_term.hpp"
 #include "wcmps/physics/wall_law.hpp"
 #include "wcmps/physics/wall_pressure.hpp"
+#include "particle_block.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,45 +21,9 @@
 using namespace wcmps;
 
 namespace {
-constexpr double kDl = 0.01;
-
-// A block of fluid, n x m particles on a lattice jittered by +-jitter dl, over a flat
-// wall at y = -wallDepth (wall layer, then dummy layers below) when withWall.
-struct Scene {
-  Particles ps;
-  NeighbourGrid grid;
-  NeighbourList list;
-  OperatorConstants k;
-  Scratch scratch;
-};
-
-Scene makeScene(int n, int m, double jitter, bool withWall, double wallDepth = 0.0, int dummyLayers = 3) {
-  Scene s;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-jitter, jitter);
-  // The wall line is y = 0: the first fluid row sits dl/2 above it when the wall
-  // particles lie dl/2 behind it (Geometry layout), dl above it when they lie on it.
-  const double y0 = withWall ? (wallDepth > 0.0 ? 0.5 : 1.0) * kDl : 0.0;
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < n; ++i) s.ps.add(Kind::Fluid, Vec2((i + u(rng)) * kDl, y0 + (j + u(rng)) * kDl));
-  if (withWall)
-    for (int layer = 0; layer <= dummyLayers; ++layer)
-      for (int i = -4; i < n + 4; ++i) {
-        s.ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, Vec2(i * kDl, -wallDepth - layer * kDl));
-        if (layer == 0) s.ps.nx.back() = 0.0f, s.ps.ny.back() = 1.0f;
-      }
-  s.k.spacing = kDl;
-  s.k.reDensity = 2.1 * kDl;
-  s.k.reLaplacian = 3.1 * kDl;
-  s.k.density = latticeConstants(kDl, s.k.reDensity);
-  s.k.laplacian = latticeConstants(kDl, s.k.reLaplacian);
-  const double cell = s.k.reLaplacian + kDl;
-  s.grid = NeighbourGrid(Box{Vec2(-0.1, -0.1), Vec2(n * kDl + 0.1, m * kDl + 0.1)}, cell);
-  s.grid.update(s.ps);  // may reorder the particles: fields are set after it
-  s.list.build(s.ps, s.grid, cell, 64);
-  s.scratch.resize(s.ps.size());
-  return s;
-}
+using test::kDl;
+using test::makeScene;
+using test::Scene;
 
 double relativeDifference(const Vec2& a, const Vec2& b) { return (a - b).norm() / std::max(1e-300, b.norm()); }
 }  // namespace
@@ -68,7 +33,7 @@ TEST(Sweeps, PressureAccelerationIsTheGradientOperator) {
     Scene s = makeScene(16, 12, 0.2, withWall);
     const double rho0 = 1000.0;
     for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.kind[i] == Kind::Dummy ? 0.0 : 500.0 + 3.0e4 * s.ps.x[i] - 9810.0 * s.ps.y[i] + 1.0e5 * s.ps.x[i] * s.ps.y[i];
-    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Difference, s.scratch);
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Difference, false, s.scratch);
     int checked = 0;
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       if (!s.ps.isFluid(i)) continue;
@@ -89,7 +54,7 @@ TEST(Sweeps, SymmetricAndMinimumFormsDifferFromTheGradientByTheirReference) {
   const double rho0 = 1000.0;
   for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.kind[i] == Kind::Dummy ? 0.0 : 2000.0 - 9810.0 * s.ps.y[i] + 50.0 * std::sin(300.0 * s.ps.x[i]);
   for (const auto form : {PressureGradientForm::Symmetric, PressureGradientForm::Minimum}) {
-    pressureAcceleration(s.ps, s.list, s.k, rho0, form, s.scratch);
+    pressureAcceleration(s.ps, s.list, s.k, rho0, form, false, s.scratch);
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       if (!s.ps.isFluid(i)) continue;
       double pMin = s.ps.p[i];
@@ -196,4 +161,44 @@ TEST(Sweeps, ExtrapolatedWallPressureIsHydrostaticUnderStillWater) {
     ++walls;
   }
   EXPECT_GT(walls, 16);
+}
+
+TEST(Sweeps, NormalOnlyWallForceHasNoTangentialPart) {
+  // One fluid particle over a flat wall, at tangential offsets between two wall
+  // particles, with the fluid's pressure gradient switched off (only the particle and
+  // the wall): the pairwise wall force has a tangential part that changes sign with
+  // the offset (a washboard that brakes a sliding row), the normal-only one none, and
+  // the two agree on the normal part.
+  for (const double offset : {0.1, 0.25, 0.4}) {
+    Particles ps;
+    ps.add(Kind::Fluid, Vec2(offset * kDl, 0.5 * kDl));
+    for (int layer = 0; layer <= 3; ++layer)
+      for (int i = -5; i <= 5; ++i) {
+        ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, Vec2(i * kDl, -(layer + 0.5) * kDl));
+        if (layer == 0) ps.nx.back() = 0.0f, ps.ny.back() = 1.0f;
+      }
+    OperatorConstants k;
+    k.spacing = kDl;
+    k.reDensity = 2.1 * kDl;
+    k.reLaplacian = 3.1 * kDl;
+    k.density = latticeConstants(kDl, k.reDensity);
+    k.laplacian = latticeConstants(kDl, k.reLaplacian);
+    NeighbourGrid grid(Box{Vec2(-0.1, -0.1), Vec2(0.1, 0.1)}, k.reLaplacian + kDl);
+    grid.update(ps);
+    NeighbourList list;
+    list.build(ps, grid, k.reLaplacian + kDl, 64);
+    Scratch scratch;
+    scratch.resize(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) ps.p[i] = 1000.0;
+    std::size_t fluid = 0;
+    while (!ps.isFluid(fluid)) ++fluid;
+    pressureAcceleration(ps, list, k, 1000.0, PressureGradientForm::Symmetric, false, scratch);
+    const Vec2 pairwise(scratch.px[fluid], scratch.py[fluid]);
+    pressureAcceleration(ps, list, k, 1000.0, PressureGradientForm::Symmetric, true, scratch);
+    const Vec2 normal(scratch.px[fluid], scratch.py[fluid]);
+    EXPECT_GT(std::abs(pairwise.x()), 1e-3 * pairwise.y()) << "offset " << offset;
+    EXPECT_EQ(normal.x(), 0.0) << "offset " << offset;
+    EXPECT_NEAR(normal.y(), pairwise.y(), 1e-12 * pairwise.y()) << "offset " << offset;
+    EXPECT_GT(normal.y(), 0.0);  // pushed off the wall
+  }
 }

@@ -4,6 +4,7 @@
 // that density varies by less than 1 %.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace wcmps {
@@ -13,6 +14,7 @@ struct EquationOfState {
   double c0 = 10.0;      // m/s
   double gamma = 7.0;
   bool clampNegative = true;  // tension clipped to zero, the usual WC-MPS choice
+  double tensionFloor = 0.0;  // Pa, > 0: tension (when kept) limited to -tensionFloor
 
   [[nodiscard]] double stiffness() const noexcept { return rho0 * c0 * c0 / gamma; }
   [[nodiscard]] double pressure(double n, double n0) const noexcept {
@@ -20,7 +22,9 @@ struct EquationOfState {
     // gamma = 7 (the default) by multiplication: pow() was 4 % of the step.
     const double power = gamma == 7.0 ? seventh(ratio) : std::pow(ratio, gamma);
     const double p = stiffness() * (power - 1.0);
-    return (clampNegative && p < 0.0) ? 0.0 : p;
+    if (p >= 0.0) return p;
+    if (clampNegative) return 0.0;
+    return tensionFloor > 0.0 ? std::max(p, -tensionFloor) : p;
   }
 
  private:

@@ -10,8 +10,9 @@
 namespace wcmps {
 
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                const EquationOfState& eos, double beta) {
+                                const EquationOfState& eos, double beta, double asymmetry) {
   const auto count = static_cast<long>(list.count());
+  const double asymmetry2 = asymmetry * asymmetry * k.spacing * k.spacing;
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   double maxError = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : maxError)
@@ -19,10 +20,16 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
     const auto i = static_cast<std::size_t>(il);
     const Kind ki = ps.kind[i];
     if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
-    double n = 0.0;
-    list.forEachWithin(ps, i, re2, [&](std::size_t, double, double, double r2) { n += kernelWeightInside(r2, inverseRe); });
+    double n = 0.0, mx = 0.0, my = 0.0;
+    list.forEachWithin(ps, i, re2, [&](std::size_t, double dx, double dy, double r2) {
+      const double w = kernelWeightInside(r2, inverseRe);
+      n += w;
+      mx += w * dx;
+      my += w * dy;
+    });
     ps.n[i] = n;
-    const bool surface = isFreeSurface(n, n0, beta);
+    const bool surface = isFreeSurface(n, n0, beta) &&
+                         (asymmetry <= 0.0 || mx * mx + my * my > asymmetry2 * n * n);
     ps.surface[i] = surface ? 1 : 0;
     const double p = surface ? 0.0 : eos.pressure(n, n0);
     // Buffer particles keep their prescribed hydrostatic pressure unless they are
@@ -36,7 +43,7 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
 }
 
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          PressureGradientForm form, Scratch& scratch) {
+                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch) {
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double scale = -kDimensions / (k.density.n0 * rho0);
@@ -50,6 +57,13 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
     list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
       if (ps.kind[j] == Kind::Dummy) return;
       const double e = kernelWeightInside(r2, inverseRe) / r2;
+      if (wallNormalOnly && ps.kind[j] == Kind::Wall) {
+        // Only the part of r_ij along the wall's normal: a smooth wall exerts no
+        // tangential pressure force (pressure_term.hpp).
+        const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;
+        dx = along * nx;
+        dy = along * ny;
+      }
       const double pj = ps.p[j];
       s1x += pj * dx * e;
       s1y += pj * dy * e;

@@ -8,6 +8,13 @@
 // are summed in one pass as  sum p_j e_ij - p^ sum e_ij,  e_ij = r_ij W / r^2.
 // [project] The Symmetric form sums (p_i + p_j) e_ij: the pair forces are equal and
 // opposite, so momentum is conserved; on a full lattice it equals (9) as well.
+// [project] Wall force "normal" (`[mps] wall_force`): a wall particle's term keeps only
+// the part of r_ij along the wall's normal at j, so a wall pushes the water off but
+// never along. Why: a row sliding over the wall lattice meets a tangential force that
+// changes sign every spacing; on the way it converts the row's momentum into particle
+// noise. Measured on a flat channel (h = 0.06 m, u = 1 m/s, dl = 0.01 m, no viscosity,
+// no turbulence model, no wall law): after 1 m the bottom row runs at 0.61 m/s and the
+// surface at 0.87 with the pairwise wall force, 1.02 and 1.02 with the normal one.
 #pragma once
 
 #include "wcmps/case.hpp"
@@ -17,13 +24,15 @@
 namespace wcmps {
 
 // n and p of fluid, wall, fixed-inlet and buffer particles (a buffer particle keeps
-// its prescribed pressure where that is higher); surface flags. Returns max |n/n0 - 1| over
-// fluid particles not on the free surface.
+// its prescribed pressure where that is higher); surface flags: eq. (22), and with
+// asymmetry > 0 also |sum_j W_ij r_ij| > asymmetry dl sum_j W_ij (free_surface.hpp).
+// Returns max |n/n0 - 1| over fluid particles not on the free surface.
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                const EquationOfState& eos, double beta);
+                                const EquationOfState& eos, double beta, double asymmetry);
 
-// scratch.px/py = -(1/rho0) <grad p> for fluid particles.
+// scratch.px/py = -(1/rho0) <grad p> for fluid particles; wallNormalOnly: the wall
+// particles' terms along their normal only (above).
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          PressureGradientForm form, Scratch& scratch);
+                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch);
 
 }  // namespace wcmps

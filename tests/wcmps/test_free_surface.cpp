@@ -1,0 +1,70 @@
+// Free-surface detection (physics/free_surface.hpp, eq. (22) with the optional
+// neighbour-asymmetry test of pressure_term.cpp) and tension kept only away from the
+// surface (physics/surface_tension_clip.hpp).
+#include "wcmps/physics/pressure_term.hpp"
+#include "wcmps/physics/surface_tension_clip.hpp"
+
+#include "particle_block.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace wcmps;
+using test::kDl;
+
+TEST(FreeSurface, AsymmetryTestKeepsADeficientRowByTheWallInTheWater) {
+  // A fluid block over a wall whose wall particles lie a little farther off than the
+  // lattice (0.7 dl behind the line instead of 0.5): the bottom row's n drops below
+  // beta n0, so eq. (22) alone flags it; its neighbours still surround it, so the
+  // asymmetry test does not. The top row is flagged by both.
+  test::Scene s = test::makeScene(16, 8, 0.0, true, 0.7 * kDl);
+  EquationOfState eos;
+  for (const double asymmetry : {0.0, 0.2}) {
+    numberDensityAndPressure(s.ps, s.list, s.k, eos, 0.97, asymmetry);
+    int bottom = 0, bottomFlagged = 0, top = 0, topFlagged = 0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      if (!s.ps.isFluid(i)) continue;
+      const double x = s.ps.x[i] / kDl, y = s.ps.y[i] / kDl;
+      if (x < 3 || x > 12) continue;
+      if (y < 1) {
+        ++bottom;
+        bottomFlagged += s.ps.surface[i];
+        EXPECT_LT(s.ps.n[i], 0.97 * s.k.density.n0);
+      }
+      if (y > 7) {
+        ++top;
+        topFlagged += s.ps.surface[i];
+      }
+    }
+    EXPECT_EQ(topFlagged, top);
+    EXPECT_EQ(bottomFlagged, asymmetry > 0.0 ? 0 : bottom) << "asymmetry " << asymmetry;
+  }
+}
+
+TEST(FreeSurface, TensionIsClippedOnlyNearTheSurface) {
+  test::Scene s = test::makeScene(12, 12, 0.0, false);
+  EquationOfState eos;
+  eos.clampNegative = false;
+  numberDensityAndPressure(s.ps, s.list, s.k, eos, 0.97, 0.0);
+  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = -100.0;  // every particle in tension
+  clipTensionNearSurface(s.ps, s.list, s.k);
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    bool near = s.ps.surface[i] != 0;
+    s.list.forEachWithin(s.ps, i, s.k.reDensity * s.k.reDensity,
+                         [&](std::size_t j, double, double, double) { near = near || s.ps.surface[j] != 0; });
+    EXPECT_EQ(s.ps.p[i], near ? 0.0 : -100.0) << "particle " << i;
+  }
+  int kept = 0;
+  for (double p : s.ps.p) kept += p < 0.0;
+  EXPECT_GT(kept, 20);  // the interior keeps its tension
+}
+
+TEST(FreeSurface, TensionFloorLimitsTheEquationOfState) {
+  EquationOfState eos;
+  eos.clampNegative = false;
+  eos.tensionFloor = 150.0;
+  EXPECT_DOUBLE_EQ(eos.pressure(0.9, 1.0), -150.0);
+  EXPECT_NEAR(eos.pressure(1.0 - 1e-6, 1.0), -eos.stiffness() * 7e-6, 1e-3);
+  EXPECT_GT(eos.pressure(1.01, 1.0), 0.0);
+  eos.clampNegative = true;
+  EXPECT_EQ(eos.pressure(0.9, 1.0), 0.0);
+}
