@@ -47,6 +47,7 @@ import numpy as np
 
 from .common import fmt, json_sha256, read_json, results_root, write_json, write_text
 from .comparison import compare, hydraulics
+from . import executors
 from .runner import Context, RunSpec, kill_all, run_many
 from .scenes import G, LEVELS, discharge_coefficient, energy_head, level_order, load_scene
 
@@ -560,13 +561,13 @@ def nappe_scores(scene, rec, ctx, results, win, log):
 
 
 def run_battery(levels, sets, variant, scenes=None, jobs=1, budget_s=3600.0, results=None,
-                log=print, ctx=None, force=False, only=None):
+                log=print, ctx=None, force=False, only=None, executor=None):
     results = Path(results or results_root())
     ctx = ctx or Context().snapshot(results / ".bin")
     rows = plan(levels, scenes, budget_s, only)
     items = specs(rows, sets, results)
     t0 = time.time()
-    recs = run_many(items, ctx, jobs, force, log)
+    recs = run_many(items, ctx, jobs, force, log, executor)
     by_key = {(s.scene.name, s.level): r for (s, _), r in zip(items, recs)}
     entries = []
     for scene_name, kind, level, run, note in rows:
@@ -835,13 +836,15 @@ def main(argv=None):
     ap.add_argument("--scenes", help="comma list, a subset of: " + ", ".join(s for s, _, _ in BATTERY))
     ap.add_argument("--only", help="comma list of SCENE:LEVEL pairs: a reduced battery "
                     "(e.g. ogee60_H100:coarse,hydrostatic:medium)")
-    ap.add_argument("--jobs", type=int, default=1, help="runs side by side (default 1)")
+    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--budget", type=float, default=3600.0,
                     help="CPU seconds one run may be estimated to take (default 3600)")
     ap.add_argument("--results", help="results folder (default results/)")
     ap.add_argument("--force", action="store_true", help="rerun even what the cache holds")
     ap.add_argument("--dry-run", action="store_true", help="print the plan and exit")
+    executors.add_arguments(ap)
     a = ap.parse_args(argv)
+    executor = executors.from_args(a, ap)
     levels = [l.strip() for l in a.levels.split(",") if l.strip()]
     bad = [l for l in levels if l not in LEVELS]
     if bad:
@@ -875,8 +878,9 @@ def main(argv=None):
             print(f"[accuracy {time.strftime('%H:%M:%S')}] {msg}", flush=True)
 
     try:
-        entries, meta, md = run_battery(levels, sets, variant, scenes, a.jobs, a.budget,
-                                        a.results, log, force=a.force, only=only)
+        entries, meta, md = run_battery(levels, sets, variant, scenes, a.jobs or 1, a.budget,
+                                        a.results, log, force=a.force, only=only,
+                                        executor=executor)
     except KeyboardInterrupt:
         kill_all()
         print("accuracy: interrupted; finished runs are kept and will be reused", file=sys.stderr)

@@ -23,6 +23,7 @@ from pathlib import Path
 from .common import fmt, have_openfoam, read_json, results_root, write_text
 from .comparison import compare, curve_values
 from .report import METHOD_LABEL, _table, read_csv
+from . import executors
 from .runner import Context, RunSpec, kill_all, run_many
 from .scenes import level_order, load_scene
 from .stability import fixed_inlet_case
@@ -141,7 +142,7 @@ INLET_PAIRS = {
 }
 
 
-def claim_inlet(ctx, results, jobs, threads, log, ids):
+def claim_inlet(ctx, results, jobs, threads, log, ids, executor=None):
     out = []
     items = []
     for pid in ids:
@@ -156,7 +157,7 @@ def claim_inlet(ctx, results, jobs, threads, log, ids):
             fix = RunSpec(load_scene(fixed), "mps", level, threads=threads)
             fdir = results / fixed / "runs" / fix.name
         items += [(buf, results / name / "runs" / buf.name), (fix, fdir)]
-    recs = run_many(items, ctx, jobs, log=log)
+    recs = run_many(items, ctx, jobs, log=log, executor=executor)
     for i, pid in enumerate(ids):
         name, level, probes, fixed = INLET_PAIRS[pid]
         scene = load_scene(name)
@@ -236,7 +237,7 @@ def near_wall_rmse(cmp_rec, curve, fraction=0.25):
     return math.sqrt(sum((m - v) ** 2 for _, m, v in sel) / len(sel))
 
 
-def claim_wall_law(ctx, results, jobs, threads, log, scene_name, levels, reference):
+def claim_wall_law(ctx, results, jobs, threads, log, scene_name, levels, reference, executor=None):
     scene = load_scene(scene_name)
     items = []
     for lvl in level_order(levels):
@@ -247,7 +248,7 @@ def claim_wall_law(ctx, results, jobs, threads, log, scene_name, levels, referen
     if reference is None:
         ref = RunSpec(scene, "vof", "medium", threads=threads)
         items.append((ref, results / scene_name / "runs" / ref.name))
-    recs = run_many(items, ctx, jobs, log=log)
+    recs = run_many(items, ctx, jobs, log=log, executor=executor)
     if reference is None:
         reference = recs[-1]
         recs = recs[:-1]
@@ -471,10 +472,13 @@ def main(argv=None):
     ap.add_argument("--wall-law-levels", default="coarse,medium")
     ap.add_argument("--study-scenes", help="claim 3 scenes (default: every results/<scene>/runs.csv)")
     ap.add_argument("--claims", default="1,2,3", help="which claims (default 1,2,3)")
-    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--results", help="results folder (default results/)")
+    executors.add_arguments(ap)
     a = ap.parse_args(argv)
+    executor = executors.from_args(a, ap)
+    jobs = a.jobs or 1
     results = Path(a.results or results_root())
     results.mkdir(parents=True, exist_ok=True)
     ctx = Context().snapshot(results / ".bin")
@@ -486,7 +490,8 @@ def main(argv=None):
 
     which = set(a.claims.split(","))
     try:
-        c1 = claim_inlet(ctx, results, a.jobs, a.np, log, a.inlet_pairs.split(",")) if "1" in which else []
+        c1 = claim_inlet(ctx, results, jobs, a.np, log, a.inlet_pairs.split(","),
+                         executor) if "1" in which else []
         c2 = None
         if "2" in which:
             scene = a.wall_law_scene
@@ -498,7 +503,8 @@ def main(argv=None):
             if ref is None and not have_openfoam():
                 c2 = {"scene": scene, "verdict": "not tested", "rows": [], "why": "no VOF reference run and no OpenFOAM"}
             else:
-                c2 = claim_wall_law(ctx, results, a.jobs, a.np, log, scene, a.wall_law_levels.split(","), ref)
+                c2 = claim_wall_law(ctx, results, jobs, a.np, log, scene,
+                                    a.wall_law_levels.split(","), ref, executor)
         scenes = a.study_scenes.split(",") if a.study_scenes else sorted(
             p.parent.name for p in results.glob("*/runs.csv"))
         c3 = claim_accuracy(results, scenes) if "3" in which else []

@@ -20,7 +20,6 @@ import signal
 import subprocess
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -37,6 +36,9 @@ MPS_RC = {0: "ok", 2: "bad_input", 3: "unstable", 4: "output_failure", 130: "int
 
 _live = set()          # Popen objects of running children (killed on interrupt)
 _live_lock = threading.Lock()
+# Set once this process has been told to stop (Ctrl-C, or a Slurm job's SIGTERM): a run it
+# cut short is then "interrupted" (redone next time), whatever its exit code says.
+_interrupted = threading.Event()
 
 
 @dataclass
@@ -86,6 +88,17 @@ class Context:
                 os.replace(tmp, dst)
             self.foam_solvers = dst.resolve()
         return self
+
+    def to_json(self):
+        return {"wcmps": str(self.wcmps), "compare": str(self.compare), "nice": list(self.nice),
+                "foam_solvers": str(self.foam_solvers) if self.foam_solvers else None}
+
+    @classmethod
+    def from_json(cls, d):
+        ctx = cls(wcmps=d["wcmps"], compare=d["compare"], nice=list(d["nice"]))
+        # None is the stock solvers here, not __post_init__'s "look for a build"
+        ctx.foam_solvers = Path(d["foam_solvers"]) if d["foam_solvers"] else None
+        return ctx
 
     def interfoam_id(self):
         """What identifies the interFoam of the VOF runs: the rebuilt one's sha256, or "stock"."""
@@ -167,6 +180,27 @@ class RunSpec:
 
     def key(self, ctx):
         return json_sha256(self.inputs(ctx))
+
+    def to_json(self):
+        """What another process needs to make the same spec (a Slurm job, study.run_one):
+        the scene by name and the folders it was loaded from."""
+        sc = self.scene
+        return {"scene": {"name": sc.name, "mps_dir": str(sc.mps_case.parent),
+                          "foam_dir": str(sc.foam_case.parent) if sc.foam_case else None,
+                          "lines_dir": str(sc.lines.parent) if sc.lines else None},
+                "method": self.method, "level": self.level, "name": self.name,
+                "sets": dict(self.sets), "case_text": self.case_text, "end_time": self.end_time,
+                "threads": self.threads, "timeout_s": self.timeout_s}
+
+    @classmethod
+    def from_json(cls, d):
+        from .scenes import load_scene
+        sc = d["scene"]
+        scene = load_scene(sc["name"], mps_dir=sc["mps_dir"], foam_dir=sc["foam_dir"],
+                           lines_dir=sc["lines_dir"])
+        return cls(scene, d["method"], d["level"], name=d["name"], sets=dict(d["sets"]),
+                   case_text=d["case_text"], end_time=d["end_time"], threads=d["threads"],
+                   timeout_s=d["timeout_s"])
 
 
 def _pycache(rel):
@@ -258,12 +292,25 @@ def _kill(p, sig=signal.SIGTERM):
         pass
 
 
+def interrupt(sig=signal.SIGTERM):
+    """Mark this process as stopping and signal every run it started; safe in a signal
+    handler (no waiting)."""
+    _interrupted.set()
+    # not under _live_lock: a handler that interrupts the thread holding it would wait forever
+    while True:
+        try:
+            procs = list(_live)
+            break
+        except RuntimeError:     # changed size while copied
+            continue
+    for p in procs:
+        _kill(p, sig)
+    return procs
+
+
 def kill_all():
     """Stop every run started by this process (their process groups)."""
-    with _live_lock:
-        procs = list(_live)
-    for p in procs:
-        _kill(p, signal.SIGTERM)
+    procs = interrupt(signal.SIGTERM)
     time.sleep(1.0)
     for p in procs:
         if p.poll() is None:
@@ -271,6 +318,17 @@ def kill_all():
 
 
 # --- one run ----------------------------------------------------------------------------
+
+SLURM_JSON = "slurm.json"     # a Slurm job's accounting (sacct), beside its run.json
+
+
+def attach_accounting(rec, run_dir):
+    """rec with what Slurm measured of the job that made it, if a job did (rec["slurm"])."""
+    acc = read_json(Path(run_dir) / SLURM_JSON)
+    if acc and acc.get("hash") == rec.get("hash"):
+        rec["slurm"] = acc
+    return rec
+
 
 def cached(run_dir, key, timeout_s=None):
     """The stored result of run_dir if it is complete and its inputs' hash is key (a run
@@ -318,7 +376,7 @@ def _execute(spec, run_dir, ctx, force, log):
         rec = cached(run_dir, key, spec.timeout_s)
         if rec is not None:
             rec["reused"] = True
-            return rec
+            return attach_accounting(rec, run_dir)
     if run_dir.exists():
         shutil.rmtree(run_dir)
     run_dir.mkdir(parents=True)
@@ -334,6 +392,10 @@ def _execute(spec, run_dir, ctx, force, log):
         rec = _run_mps(spec, run_dir, ctx)
     else:
         rec = _run_vof(spec, run_dir, ctx)
+    if _interrupted.is_set() and rec.get("status") != "ok":
+        # a VOF run's exit code does not say that it was stopped (killed by SIGTERM)
+        rec["reason"] = f"stopped by an interrupt ({rec.get('status')}: {rec.get('reason')})"
+        rec["status"], rec["ok"] = "interrupted", False
     rec.update({"name": spec.name, "scene": spec.scene.name, "method": spec.method,
                 "level": spec.level, "spacing_m": spec.spacing, "threads": spec.threads,
                 "sets": dict(spec.sets), "target_end_s": spec.target_end, "hash": key,
@@ -344,10 +406,17 @@ def _execute(spec, run_dir, ctx, force, log):
     (run_dir / "started.json").unlink(missing_ok=True)
     rec["reused"] = False
     if log:
-        log(f"{spec.scene.name}/{spec.name}: {rec['status']}"
-            + (f" ({rec['reason']})" if rec.get("reason") else "")
-            + f", {rec['wall_s']:.1f} s wall, {rec.get('size') or '?'} {rec.get('size_kind', '')}")
+        log(summary_line(spec, rec))
     return rec
+
+
+def summary_line(spec, rec):
+    """How a finished run is logged."""
+    wall = rec.get("wall_s")
+    return (f"{spec.scene.name}/{spec.name}: {rec['status']}"
+            + (f" ({rec['reason']})" if rec.get("reason") else "")
+            + (f", {wall:.1f} s wall" if wall is not None else "")
+            + f", {rec.get('size') or '?'} {rec.get('size_kind', '')}")
 
 
 def _last_lines(path, n=40):
@@ -601,28 +670,18 @@ def estimated_cost(spec):
     return (1.0 / LEVELS[spec.level]) ** 3 * (spec.target_end or 1.0)
 
 
-def run_many(items, ctx, jobs=1, force=False, log=print):
-    """Run [(spec, run_dir), ...] with at most `jobs` side by side, longest first.
-    Returns the records in the order given."""
-    order = sorted(range(len(items)), key=lambda i: -estimated_cost(items[i][0]))
-    results = [None] * len(items)
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as ex:
-        futs = {ex.submit(execute, items[i][0], items[i][1], ctx, force, log): i for i in order}
-        try:
-            for fut in as_completed(futs):
-                i = futs[fut]
-                try:
-                    results[i] = fut.result()
-                except Exception as e:   # a broken run never stops the others
-                    spec = items[i][0]
-                    log(f"{spec.scene.name}/{spec.name}: error: {e}")
-                    results[i] = {"name": spec.name, "scene": spec.scene.name,
-                                  "method": spec.method, "level": spec.level,
-                                  "spacing_m": spec.spacing, "status": "error", "ok": False,
-                                  "reason": str(e), "sets": dict(spec.sets), "reused": False}
-        except KeyboardInterrupt:
-            kill_all()
-            for f in futs:
-                f.cancel()
-            raise
-    return results
+def failed_record(spec, status, reason, **extra):
+    """The record of a run that left no run.json of its own (an error, a killed job)."""
+    return dict({"name": spec.name, "scene": spec.scene.name, "method": spec.method,
+                 "level": spec.level, "spacing_m": spec.spacing, "threads": spec.threads,
+                 "status": status, "ok": False, "reason": reason, "sets": dict(spec.sets),
+                 "target_end_s": spec.target_end, "reused": False}, **extra)
+
+
+def run_many(items, ctx, jobs=1, force=False, log=print, executor=None):
+    """Run [(spec, run_dir), ...]: by `executor` (study.executors), default side by side
+    here, at most `jobs` at a time, longest first. Returns the records in the order given."""
+    if executor is None:
+        from .executors import LocalExecutor
+        executor = LocalExecutor(jobs)
+    return executor.run(items, ctx, force=force, log=log)

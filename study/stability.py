@@ -32,6 +32,7 @@ from pathlib import Path
 
 from .common import fmt, have_openfoam, read_json, results_root, write_json, write_text
 from .comparison import compare, curve_values
+from . import executors
 from .runner import Context, RunSpec, kill_all, run_many
 from .scenes import FOAM_LEVELS, LEVELS, load_scene
 
@@ -270,7 +271,7 @@ def short_reason(cls, reason):
 # --- running a map ----------------------------------------------------------------------
 
 def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None,
-                  only=None, timeout_s=900.0, log=print, ctx=None, dry_run=False):
+                  only=None, timeout_s=900.0, log=print, ctx=None, dry_run=False, executor=None):
     results = Path(results or results_root()) / scene.name
     out = results / "stability"
     ctx = ctx or Context().snapshot(results.parent / ".bin")
@@ -291,7 +292,8 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
         return None
     t0 = time.time()
     names = sorted(specs)
-    recs = run_many([(specs[n], results / "runs" / n) for n in names], ctx, jobs, False, log)
+    recs = run_many([(specs[n], results / "runs" / n) for n in names], ctx, jobs, False, log,
+                    executor)
     by_name = dict(zip(names, recs))
     t_runs = time.time() - t0
 
@@ -328,7 +330,8 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
                      "q_out": d.get("q_out", d.get("discharge_out")),
                      "reused": (rec or {}).get("reused")})
     meta = {"scene": scene.name, "methods": list(methods), "end_time": end_time,
-            "threads": threads, "jobs": jobs, "timeout_s": timeout_s, "defaults": dflt,
+            "threads": threads, "jobs": jobs, "executor": executor.name if executor else "local",
+            "timeout_s": timeout_s, "defaults": dflt,
             "thresholds": THRESHOLDS, "runs_wall_s": t_runs, "total_wall_s": time.time() - t0,
             "cost_serial_s": sum((r or {}).get("wall_s") or 0 for r in recs),
             "cost_cpu_s": sum((r or {}).get("cpu_s") or 0 for r in recs),
@@ -500,7 +503,7 @@ def main(argv=None):
         "stable / inaccurate / failed with the reason; writes results/<scene>/stability/."))
     ap.add_argument("scene")
     ap.add_argument("--methods", default="mps,vof")
-    ap.add_argument("--jobs", type=int, default=1, help="runs side by side (default 1)")
+    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--np", type=int, default=1, help="threads / ranks per run (default 1)")
     ap.add_argument("--end-time", type=float, help="simulated end time of every run (default: the case's)")
     ap.add_argument("--sweeps", help="comma-separated sweep names (default all): "
@@ -509,7 +512,9 @@ def main(argv=None):
     ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit per run [s] (default 900)")
     ap.add_argument("--results", help="results folder (default results/)")
     ap.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    executors.add_arguments(ap)
     a = ap.parse_args(argv)
+    executor = executors.from_args(a, ap)
     scene = load_scene(a.scene)
     methods = [m for m in a.methods.split(",") if m]
     if "vof" in methods and not (scene.has_foam() and have_openfoam()):
@@ -523,8 +528,8 @@ def main(argv=None):
             print(f"[stability {time.strftime('%H:%M:%S')}] {msg}", flush=True)
 
     try:
-        res = run_stability(scene, methods, a.jobs, a.end_time, a.np, a.results, only,
-                            a.timeout, log, dry_run=a.dry_run)
+        res = run_stability(scene, methods, a.jobs or 1, a.end_time, a.np, a.results, only,
+                            a.timeout, log, dry_run=a.dry_run, executor=executor)
     except KeyboardInterrupt:
         kill_all()
         return 130

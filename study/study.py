@@ -17,7 +17,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from . import report
+from . import executors, report
 from .common import have_openfoam, results_root, write_json
 from .comparison import compare, hydraulics
 from .runner import Context, RunSpec, kill_all, run_many
@@ -81,18 +81,25 @@ def row_of(rec, ref_cmp, other_cmp, other, scene):
     for k, v in (rec.get("details") or {}).items():
         if isinstance(v, (int, float)) and not isinstance(v, bool):
             row[f"run.{k}"] = v
+    # Slurm's own account of the job that made the run (sacct), beside the runner's
+    for k in ("job", "state", "elapsed_s", "cpu_s", "max_rss_mb", "node"):
+        v = (rec.get("slurm") or {}).get(k)
+        if v is not None:
+            row[f"slurm.{k}"] = v
     return row
 
 
 def run_study(scene, levels, methods, np_=1, jobs=1, end_time=None, results=None,
-              force=False, plots=True, log=print, ctx=None, timeout_s=None, vof_mesh=None):
+              force=False, plots=True, log=print, ctx=None, timeout_s=None, vof_mesh=None,
+              executor=None):
     results = Path(results or results_root()) / scene.name
     results.mkdir(parents=True, exist_ok=True)
     ctx = ctx or Context().snapshot(results.parent / ".bin")
     sets = {"vof": {"meshType": vof_mesh}} if vof_mesh else None
     specs = specs_for(scene, levels, methods, np_, end_time, sets=sets, timeout_s=timeout_s)
     t0 = time.time()
-    records = run_many([(s, results / "runs" / s.name) for s in specs], ctx, jobs, force, log)
+    records = run_many([(s, results / "runs" / s.name) for s in specs], ctx, jobs, force, log,
+                       executor)
     t_runs = time.time() - t0
     finest = {m: finest_ok(records, m) for m in ("mps", "vof")}
 
@@ -142,7 +149,7 @@ def run_study(scene, levels, methods, np_=1, jobs=1, end_time=None, results=None
                 curve_info[curve]["reference"] = v.get("_reference")
     report.self_convergence(rows, by_run, curve_info)
     meta = {"scene": scene.name, "levels": list(levels), "methods": list(methods), "np": np_,
-            "jobs": jobs, "end_time": end_time, "wcmps": str(ctx.wcmps),
+            "jobs": jobs, "executor": executor.name if executor else "local", "end_time": end_time, "wcmps": str(ctx.wcmps),
             "compare": str(ctx.compare), "runs_wall_s": t_runs, "total_wall_s": time.time() - t0,
             "bed_offset": scene.BED_OFFSET, "window": scene.window,
             "finest": {m: (r["name"] if r else None) for m, r in finest.items()},
@@ -165,7 +172,7 @@ def main(argv=None):
                     + ", ".join(LEVELS) + " (VOF: coarse, medium, fine); default coarse,medium,fine")
     ap.add_argument("--methods", default="mps,vof", help="mps, vof or both (default)")
     ap.add_argument("--np", type=int, default=1, help="MPS threads / MPI ranks per run (default 1)")
-    ap.add_argument("--jobs", type=int, default=1, help="runs side by side (default 1)")
+    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--end-time", type=float, help="simulated end time (default: the case's)")
     ap.add_argument("--timeout", type=float, help="wall-clock limit per run [s]")
     ap.add_argument("--results", help="results folder (default results/)")
@@ -175,7 +182,9 @@ def main(argv=None):
                          "cartesian runs are named vof_<level>_cartesian")
     ap.add_argument("--force", action="store_true", help="rerun even what the cache holds")
     ap.add_argument("--no-plots", action="store_true", help="no comparison plots (tables only)")
+    executors.add_arguments(ap)
     a = ap.parse_args(argv)
+    executor = executors.from_args(a, ap)
     try:
         scene = load_scene(a.scene)
     except FileNotFoundError as e:
@@ -201,9 +210,9 @@ def main(argv=None):
             print(f"[study {time.strftime('%H:%M:%S')}] {msg}", flush=True)
 
     try:
-        rows, meta = run_study(scene, levels, methods, a.np, a.jobs, a.end_time, a.results,
+        rows, meta = run_study(scene, levels, methods, a.np, a.jobs or 1, a.end_time, a.results,
                                a.force, not a.no_plots, log, timeout_s=a.timeout,
-                               vof_mesh=a.vof_mesh)
+                               vof_mesh=a.vof_mesh, executor=executor)
     except KeyboardInterrupt:
         kill_all()
         print("study: interrupted; finished runs are kept and will be reused", file=sys.stderr)

@@ -20,7 +20,7 @@ set(STUDY_ENV
   "STUDY_NICE=0"
   "PYTHONDONTWRITEBYTECODE=1")
 
-foreach(t units runner vof study accuracy)
+foreach(t units runner vof study accuracy executors)
   add_test(NAME study_${t}
     COMMAND ${STUDY_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}
             -t ${CMAKE_CURRENT_SOURCE_DIR} -p test_${t}.py -v)
