@@ -27,3 +27,13 @@ foreach(t units runner vof study accuracy executors)
   set_tests_properties(study_${t} PROPERTIES ENVIRONMENT "${STUDY_ENV}" LABELS study
                        TIMEOUT 600)
 endforeach()
+
+# The Slurm executor on a real Slurm: a single-node cluster (scripts/slurm-local: munged,
+# MariaDB, slurmdbd, slurmctld, slurmd in a temporary folder) that the test starts and
+# stops itself. Needs root and scripts/deps' slurm-wlm, slurmdbd, munge and mariadb-server;
+# reports "skipped" without them, fails instead under STUDY_SLURM_REQUIRED=1 (.ci/run).
+add_test(NAME study_slurm
+  COMMAND ${STUDY_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}
+          -t ${CMAKE_CURRENT_SOURCE_DIR} -p test_slurm.py -v)
+set_tests_properties(study_slurm PROPERTIES ENVIRONMENT "${STUDY_ENV}" LABELS "study;slurm"
+                     TIMEOUT 900)
