@@ -130,6 +130,8 @@ def read_csv(path):
             if v == "":
                 r[k] = None
                 continue
+            if "_" in v:     # a name such as a Slurm job 12_3, not 1_000-style digits
+                continue
             try:
                 r[k] = float(v) if k not in ("steps", "size", "threads") else int(float(v))
             except (TypeError, ValueError):
