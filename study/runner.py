@@ -392,7 +392,7 @@ def _execute(spec, run_dir, ctx, force, log):
         rec = _run_mps(spec, run_dir, ctx)
     else:
         rec = _run_vof(spec, run_dir, ctx)
-    if _interrupted.is_set() and rec.get("status") != "ok":
+    if _interrupted.is_set() and rec.get("status") not in ("ok", "interrupted"):
         # a VOF run's exit code does not say that it was stopped (killed by SIGTERM)
         rec["reason"] = f"stopped by an interrupt ({rec.get('status')}: {rec.get('reason')})"
         rec["status"], rec["ok"] = "interrupted", False
