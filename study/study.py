@@ -1,6 +1,6 @@
 """The paired study of one scene: both methods at each level, compared, reported.
 
-    scripts/study <scene> [--levels coarse,medium,fine] [--np N] [--jobs J]
+    scripts/study <scene> [--levels coarse,medium,fine] [--np N] [--jobs J] [--executor local|slurm]
 
 results/<scene>/
   runs/<method>_<level>/          one run each (run.json: inputs, hash, cost, status)
