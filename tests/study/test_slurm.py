@@ -54,8 +54,9 @@ def setUpModule():
         raise unittest.SkipTest(why)
     CLUSTER = Path(tempfile.mkdtemp(prefix="slurm_cluster_"))
     unittest.addModuleCleanup(_down)
-    p = subprocess.run([str(SLURM_LOCAL), "up", str(CLUSTER)], capture_output=True, text=True,
-                       timeout=300)
+    # --owner: should this process be killed (ctest's timeout), the cluster stops itself
+    p = subprocess.run([str(SLURM_LOCAL), "up", str(CLUSTER), "--owner", str(os.getpid())],
+                       capture_output=True, text=True, timeout=300)
     if p.returncode != 0:
         raise RuntimeError(f"scripts/slurm-local up failed ({p.returncode}):\n{p.stderr}")
     os.environ["SLURM_CONF"] = str(CLUSTER / "etc" / "slurm.conf")
@@ -139,8 +140,9 @@ class SlurmStudy(TempDir, unittest.TestCase):
     def test_killed_job_is_failed_not_cached(self):
         scene = load_scene(SCENE)
         ctx = context()
-        # two runs far longer than the test: one cancelled (SIGTERM, as scancel and the
-        # time limit do), one killed outright (SIGKILL, as a lost node)
+        # two runs far longer than the test: one killed outright (SIGKILL of its processes,
+        # as a lost node), one cancelled (SIGTERM, as scancel and the time limit do); one
+        # after the other, so that a node of one CPU does as well
         specs = [RunSpec(scene, "mps", "coarse", name=f"long{i}", sets=dict(TINY_MPS_SETS),
                          end_time=5.0) for i in range(2)]
         items = [(s, self.tmp / "runs" / s.name) for s in specs]
@@ -149,24 +151,29 @@ class SlurmStudy(TempDir, unittest.TestCase):
         th = threading.Thread(target=lambda: out.update(recs=executors.SlurmExecutor().run(
             items, ctx, log=logs.append)))
         th.start()
+
+        def running(task):
+            wait_until(f"task {task} running", lambda: squeue(job).get((job, task)) == "RUNNING"
+                       and (items[task][1] / "started.json").is_file())
+            time.sleep(2.0)      # long enough for a sample of its memory
+
         try:
             wait_until("submitted", lambda: any(m.startswith("slurm: job") for m in logs), 60)
             job = int(re.search(r"slurm: job (\d+)", "\n".join(logs)).group(1))
-            wait_until("running", lambda: set(squeue(job).values()) == {"RUNNING"} and all(
-                (d / "started.json").is_file() for _, d in items))
-            time.sleep(2.0)
-            subprocess.run(["scancel", f"{job}_0"], check=True)
+            running(0)
             # (scancel --signal=KILL is a plain cancel: SIGKILL its processes instead)
-            raw = subprocess.run(["squeue", "-h", "-j", f"{job}_1", "-o", "%A"], check=True,
+            raw = subprocess.run(["squeue", "-h", "-j", f"{job}_0", "-o", "%A"], check=True,
                                  capture_output=True, text=True).stdout.strip()
             pids = subprocess.run(["scontrol", "listpids", raw], check=True, capture_output=True,
-                                  text=True).stdout.split("\n")[1:]
+                                  text=True).stdout.splitlines()[1:]
             for line in pids:
                 if line.split() and line.split()[0].isdigit():
                     try:
                         os.kill(int(line.split()[0]), signal.SIGKILL)
                     except ProcessLookupError:
                         pass
+            running(1)
+            subprocess.run(["scancel", f"{job}_1"], check=True)
         finally:
             th.join(300)
         self.assertFalse(th.is_alive())
@@ -180,13 +187,15 @@ class SlurmStudy(TempDir, unittest.TestCase):
             self.assertIn(rec["slurm"]["state"], executors.TERMINAL)
             self.assertNotEqual(rec["slurm"]["state"], "COMPLETED")
             self.assertIsNotNone(rec["slurm"]["elapsed_s"])
-        # the cancelled run stopped itself: its run.json says interrupted, incomplete
-        self.assertIn("CANCELLED", recs[0]["reason"])
-        stored = read_json(items[0][1] / RUN_JSON)
+            self.assertEqual(read_json(d / SLURM_JSON)["job"], rec["slurm"]["job"])
+        # the killed one left only what a run has while it runs
+        self.assertFalse((items[0][1] / RUN_JSON).exists())
+        self.assertTrue((items[0][1] / "started.json").exists())
+        # the cancelled one stopped itself: its run.json says interrupted, incomplete
+        self.assertIn("CANCELLED", recs[1]["reason"])
+        stored = read_json(items[1][1] / RUN_JSON)
         self.assertEqual(stored["status"], "interrupted")
         self.assertFalse(stored["complete"])
-        # the killed one left only what a run has while it runs
-        self.assertFalse((items[1][1] / RUN_JSON).exists())
         self.assertTrue(any("failed" in m for m in logs))
 
     def test_interrupt_cancels_jobs(self):
