@@ -881,6 +881,9 @@ def main(argv=None):
         entries, meta, md = run_battery(levels, sets, variant, scenes, a.jobs or 1, a.budget,
                                         a.results, log, force=a.force, only=only,
                                         executor=executor)
+    except executors.SlurmError as e:
+        print(f"accuracy: {e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         kill_all()
         print("accuracy: interrupted; finished runs are kept and will be reused", file=sys.stderr)

@@ -508,6 +508,9 @@ def main(argv=None):
         scenes = a.study_scenes.split(",") if a.study_scenes else sorted(
             p.parent.name for p in results.glob("*/runs.csv"))
         c3 = claim_accuracy(results, scenes) if "3" in which else []
+    except executors.SlurmError as e:
+        print(f"claims: {e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         kill_all()
         return 130

@@ -160,7 +160,7 @@ def parse_job_id(out):
     """The job id of `sbatch --parsable` ("123" or "123;cluster")."""
     s = out.strip().split(";")[0]
     if not s.isdigit():
-        raise RuntimeError(f"sbatch said {out.strip()!r}, not a job id")
+        raise SlurmError(f"sbatch said {out.strip()!r}, not a job id")
     return int(s)
 
 
@@ -233,17 +233,23 @@ def parse_sacct(text):
     return jobs
 
 
+class SlurmError(RuntimeError):
+    """Slurm refused or lost the jobs (a bad partition, account or time limit; no
+    controller): the scripts say so and exit 2."""
+
+
 class SlurmExecutor:
     """Each run a task of a Slurm job array; see the module's docstring."""
     name = "slurm"
 
     def __init__(self, partition=None, account=None, time_limit=None, max_running=None,
-                 sbatch_args=(), poll_s=None, accounting_wait_s=60.0):
+                 sbatch_args=(), poll_s=None, accounting_wait_s=60.0, squeue_patience_s=600.0):
         self.partition, self.account, self.time_limit = partition, account, time_limit
         self.max_running = max_running
         self.sbatch_args = list(sbatch_args)
         self.poll_s = float(poll_s or os.environ.get("STUDY_SLURM_POLL_S", 5.0))
         self.accounting_wait_s = accounting_wait_s
+        self.squeue_patience_s = squeue_patience_s
 
     def submit_args(self, specs):
         args = []
@@ -287,7 +293,8 @@ class SlurmExecutor:
                 for t, (i, key) in enumerate(members):
                     tasks[(job, t)] = (i, key, folder / f"slurm-{job}_{t}.out")
             states = self._wait(jobs, tasks, items, log)
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, SlurmError):
+            # none of a batch half submitted or abandoned keeps running
             if jobs:
                 subprocess.run(["scancel", *map(str, jobs)], capture_output=True)
                 log(f"slurm: cancelled job(s) {', '.join(map(str, jobs))}")
@@ -328,7 +335,8 @@ class SlurmExecutor:
         (folder / "submit.txt").write_text(" ".join(shlex.quote(c) for c in cmd) + "\n")
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
-            raise RuntimeError(f"sbatch failed ({p.returncode}): {p.stderr.strip()}")
+            raise SlurmError(f"sbatch refused the job ({p.returncode}): {p.stderr.strip()} "
+                             f"(the batch: {folder})")
         job = parse_job_id(p.stdout)
         log(f"slurm: job {job}: {len(members)} run(s) of {ntasks} task(s) x {cpus} CPU(s) "
             f"({folder})")
@@ -340,10 +348,21 @@ class SlurmExecutor:
         ended = set()
         last = None
         missing_since = {}
+        failing_since = None
         while len(ended) < len(tasks):
             p = subprocess.run(["squeue", "-h", "-r", "-t", "all", "-j", ",".join(map(str, jobs)),
                                 "-o", "%i|%T"], capture_output=True, text=True)
             now = parse_squeue(p.stdout) if p.returncode == 0 else None
+            if now is None:
+                # a controller that restarts is a pause; one gone for good is an error
+                if failing_since is None:
+                    failing_since = time.monotonic()
+                    log(f"slurm: squeue failed ({p.stderr.strip()}); trying again")
+                elif time.monotonic() - failing_since > self.squeue_patience_s:
+                    raise SlurmError(f"squeue has failed for {self.squeue_patience_s:.0f} s "
+                                       f"({p.stderr.strip()}); jobs {jobs} left as they are")
+            else:
+                failing_since = None
             for jt in tasks:
                 if jt in ended:
                     continue

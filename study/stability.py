@@ -530,6 +530,9 @@ def main(argv=None):
     try:
         res = run_stability(scene, methods, a.jobs or 1, a.end_time, a.np, a.results, only,
                             a.timeout, log, dry_run=a.dry_run, executor=executor)
+    except executors.SlurmError as e:
+        print(f"stability: {e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         kill_all()
         return 130

@@ -213,6 +213,9 @@ def main(argv=None):
         rows, meta = run_study(scene, levels, methods, a.np, a.jobs or 1, a.end_time, a.results,
                                a.force, not a.no_plots, log, timeout_s=a.timeout,
                                vof_mesh=a.vof_mesh, executor=executor)
+    except executors.SlurmError as e:
+        print(f"study: {e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         kill_all()
         print("study: interrupted; finished runs are kept and will be reused", file=sys.stderr)

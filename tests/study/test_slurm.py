@@ -99,7 +99,8 @@ class SlurmStudy(TempDir, unittest.TestCase):
     def test_same_runs_as_local(self):
         for scene, end in SCENES:
             methods = "mps,vof" if have_openfoam() and load_scene(scene).has_foam() else "mps"
-            args = [scene, "--levels", "coarse", "--methods", methods, "--end-time", str(end)]
+            args = [scene, "--levels", "coarse", "--methods", methods, "--end-time", str(end),
+                    "--no-plots"]
             local = study(*args, "--results", str(self.tmp / "local"))
             self.assertEqual(local.returncode, 0, local.stdout + local.stderr)
             slurm = study(*args, "--results", str(self.tmp / "slurm"), "--executor", "slurm")
@@ -197,6 +198,13 @@ class SlurmStudy(TempDir, unittest.TestCase):
         self.assertEqual(stored["status"], "interrupted")
         self.assertFalse(stored["complete"])
         self.assertTrue(any("failed" in m for m in logs))
+
+    def test_bad_partition(self):
+        p = study(SCENE, "--levels", "coarse", "--methods", "mps", "--end-time", str(TINY_END),
+                  "--results", str(self.tmp), "--executor", "slurm", "--partition", "nosuch")
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("sbatch refused the job", p.stderr)
+        self.assertIn("nosuch", p.stderr)
 
     def test_interrupt_cancels_jobs(self):
         p = subprocess.Popen([str(ROOT / "scripts" / "study"), SCENE, "--levels", "coarse",
