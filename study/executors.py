@@ -292,7 +292,8 @@ class SlurmExecutor:
                 jobs.append(job)
                 for t, (i, key) in enumerate(members):
                     tasks[(job, t)] = (i, key, folder / f"slurm-{job}_{t}.out")
-            states = self._wait(jobs, tasks, items, log)
+            states = self._wait(jobs, tasks, log, lambda jt, st: log(
+                self._ended_line(items[tasks[jt][0]], tasks[jt][1], jt, st)))
         except (KeyboardInterrupt, SlurmError):
             # none of a batch half submitted or abandoned keeps running
             if jobs:
@@ -309,8 +310,19 @@ class SlurmExecutor:
                 write_json(Path(run_dir) / SLURM_JSON, dict(a, hash=key))
             rec["slurm"] = dict(a, hash=key)
             results[i] = rec
-            log(summary_line(spec, rec) + f" [Slurm job {a['job']} {a['state']}]")
+            if not rec.get("ok"):
+                log(summary_line(spec, rec))
         return results
+
+    @staticmethod
+    def _ended_line(item, key, jt, state):
+        """How a task that has just ended is logged: what its run.json says, if it wrote one."""
+        spec, run_dir = item
+        rec = read_json(Path(run_dir) / RUN_JSON) or {}
+        head = f"[Slurm job {jt[0]}_{jt[1]} {state}] "
+        if rec.get("hash") != key:
+            return head + f"{spec.scene.name}/{spec.name}: no run.json of its own"
+        return head + summary_line(spec, rec)
 
     def _submit(self, items, members, ctx, force, ntasks, cpus, log):
         parents = [str(Path(items[i][1]).resolve().parent) for i, _ in members]
@@ -342,8 +354,9 @@ class SlurmExecutor:
             f"({folder})")
         return job, folder
 
-    def _wait(self, jobs, tasks, items, log):
-        """Until every task has ended; {(job, task): last state seen}."""
+    def _wait(self, jobs, tasks, log, on_end):
+        """Until every task has ended (on_end(task, state) as each does); {(job, task): last
+        state seen}."""
         seen = {}
         ended = set()
         last = None
@@ -372,12 +385,14 @@ class SlurmExecutor:
                     missing_since.pop(jt, None)
                 if st in TERMINAL:
                     ended.add(jt)
+                    on_end(jt, st)
                 elif now is not None and st is None:
                     # gone from squeue without an end seen (purged, or a lost poll): after
                     # a few polls, sacct says what became of it
                     t0 = missing_since.setdefault(jt, time.monotonic())
                     if time.monotonic() - t0 > 3 * self.poll_s + 5:
                         ended.add(jt)
+                        on_end(jt, seen.get(jt, "gone from squeue"))
             counts = {}
             for jt in tasks:
                 s = "done" if jt in ended else (seen.get(jt) or "submitted").lower()
@@ -423,11 +438,13 @@ class SlurmExecutor:
         state = acc.get("state")
         what = f"Slurm job {acc['job']} {acc.get('state_detail') or state}" + \
             (f", exit code {acc['exit_code']}" if acc.get("exit_code") else "")
-        if stored.get("hash") and stored["hash"] != key:
-            return failed_record(spec, "error", f"{what}: the job ran other inputs (hash "
-                                 f"{stored['hash'][:16]}; did the sources change while it "
-                                 "was queued?)")
-        if stored:      # an interrupted run: the job was killed while it ran
+        if stored.get("hash") != key:
+            if stored.get("hash") and state == "COMPLETED":
+                return failed_record(spec, "error", f"{what}: the job ran other inputs (hash "
+                                     f"{stored['hash'][:16]}; did the sources change while it "
+                                     "was queued?)")
+            stored = {}    # an older run's, the job never got to it
+        if stored:         # an interrupted run: the job was stopped while it ran
             why = f"{stored.get('status')}: {stored.get('reason')}"
         else:
             why = _last_line(Path(acc["output"])) or "no run.json"

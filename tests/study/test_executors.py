@@ -144,6 +144,44 @@ class Specs(TempDir, unittest.TestCase):
                     sys.stderr = old
             self.assertEqual(c.exception.code, 2, bad)
 
+    def test_record_of_an_ended_job(self):
+        sp = self.spec()
+        ctx = Context(wcmps=ROOT / "no-wcmps", compare=ROOT / "no-compare", nice=[])
+        d = self.tmp / "runs" / sp.name
+        d.mkdir(parents=True)
+        out = self.tmp / "slurm-7_0.out"
+        out.write_text("ogee45_H100/x: running\nslurmstepd: error: *** JOB 8 CANCELLED ***\n")
+        e = ex.SlurmExecutor()
+        acc = {"job": "7_0", "state": "CANCELLED", "state_detail": "CANCELLED by 0",
+               "exit_code": "0:15", "output": str(out)}
+        # nothing written: the job's last words
+        r = e._record(sp, d, "k", acc)
+        self.assertEqual((r["status"], r["ok"], r["reused"]), ("failed", False, False))
+        self.assertEqual(r["reason"], "Slurm job 7_0 CANCELLED by 0, exit code 0:15; "
+                                      "slurmstepd: error: *** JOB 8 CANCELLED ***")
+        # an interrupted run: its own status and cost
+        write_json(d / "run.json", {"hash": "k", "complete": False, "status": "interrupted",
+                                    "reason": "stopped", "wall_s": 3.0})
+        r = e._record(sp, d, "k", acc)
+        self.assertEqual(r["status"], "failed")
+        self.assertIn("interrupted: stopped", r["reason"])
+        self.assertEqual(r["wall_s"], 3.0)
+        # an older run of other inputs, the job cancelled before it ran: not "other inputs"
+        write_json(d / "run.json", {"hash": "old", "complete": True, "status": "ok"})
+        r = e._record(sp, d, "k", acc)
+        self.assertEqual(r["status"], "failed")
+        self.assertNotIn("other inputs", r["reason"])
+        self.assertNotIn("wall_s", r)
+        # ... but a job that completed with other inputs is an error
+        r = e._record(sp, d, "k", dict(acc, state="COMPLETED", state_detail="COMPLETED"))
+        self.assertEqual(r["status"], "error")
+        self.assertIn("other inputs", r["reason"])
+        # a complete run of these inputs is the result, whatever the job's state
+        write_json(d / "run.json", {"hash": "k", "complete": True, "status": "unstable", "ok": False})
+        r = e._record(sp, d, "k", acc)
+        self.assertEqual(r["status"], "unstable")
+        self.assertFalse(r["reused"])
+
     def test_bad_batch_file(self):
         bad = self.tmp / "batch.json"
         write_json(bad, {"format": 1, "runs": []})
