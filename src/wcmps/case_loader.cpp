@@ -73,7 +73,9 @@ void readMps(TableReader t, CaseConfig& c) {
   c.tension = tension == "keep" ? Tension::Keep : tension == "interior" ? Tension::Interior : Tension::Zero;
   c.eos.clampNegative = c.tension == Tension::Zero;
   c.tensionFloorFraction = t.number("tension_floor", 0.0);
+  if (c.tensionFloorFraction < 0.0) t.fail("tension_floor", "must be >= 0 (0: no limit)");
   c.surfaceAsymmetry = t.number("surface_asymmetry", 0.0);
+  if (c.surfaceAsymmetry < 0.0) t.fail("surface_asymmetry", "must be >= 0 (0: eq. (22) alone)");
   // "normal" by default: the pairwise wall term brakes water sliding along a wall
   // (pressure_term.hpp; mpsCases/README.md, "The wall force").
   c.wallForceNormal = t.string("wall_force", paper ? "pairwise" : "normal", {"pairwise", "normal"}) == "normal";
