@@ -76,9 +76,11 @@ void readMps(TableReader t, CaseConfig& c) {
   if (c.tensionFloorFraction < 0.0) t.fail("tension_floor", "must be >= 0 (0: no limit)");
   c.surfaceAsymmetry = t.number("surface_asymmetry", 0.0);
   if (c.surfaceAsymmetry < 0.0) t.fail("surface_asymmetry", "must be >= 0 (0: eq. (22) alone)");
-  // "normal" by default: the pairwise wall term brakes water sliding along a wall
-  // (pressure_term.hpp; mpsCases/README.md, "The wall force").
-  c.wallForceNormal = t.string("wall_force", paper ? "pairwise" : "normal", {"pairwise", "normal"}) == "normal";
+  // "pairwise" in both presets: "normal" removes the wall friction of the pairwise term
+  // (the curved beds' depths improve from +5.1 / +3.8 % to +2.3 / +0.5 %) but lets the
+  // still tank's odd-even row pressure oscillation reach higher (Hydrostatic.SettlesToRhoGH
+  // reads +4.0 % at 3/4 depth against its 3 %; mpsCases/README.md, "The wall force").
+  c.wallForceNormal = t.string("wall_force", "pairwise", {"pairwise", "normal"}) == "normal";
   c.shifting = t.string("shifting", "none", {"none", "fickian"}) == "fickian";
   c.shiftingCoefficient = t.positive("shifting_coefficient", 2.0);
   c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", true);
