@@ -147,6 +147,7 @@ struct CaseConfig {
   Tension tension = Tension::Zero;  // also sets eos.clampNegative (Zero)
   double tensionFloorFraction = 0.0;  // tension limited to this x rho0 U_max^2 (0: no limit)
   double surfaceAsymmetry = 0.0;     // free_surface.hpp; 0: eq. (22) alone
+  int wallSubdivision = 1;          // wall and dummy particles per spacing along a wall
   bool wallForceNormal = false;      // pressure_term.hpp
   bool shifting = false;             // particle_shifting.hpp
   double shiftingCoefficient = 2.0;  // A of particle_shifting.hpp

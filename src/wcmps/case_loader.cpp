@@ -74,6 +74,11 @@ void readMps(TableReader t, CaseConfig& c) {
   c.eos.clampNegative = c.tension == Tension::Zero;
   c.tensionFloorFraction = t.number("tension_floor", 0.0);
   if (c.tensionFloorFraction < 0.0) t.fail("tension_floor", "must be >= 0 (0: no limit)");
+  c.wallSubdivision = static_cast<int>(t.integer("wall_subdivision", 1, 8, 1));
+  // A wall particle's own n counts its layer neighbours at dl/subdivision, which the
+  // kernel weighs far above a lattice neighbour: its EOS pressure would be tens of kPa.
+  if (c.wallSubdivision > 1 && c.wallPressure == WallPressure::Eos)
+    t.fail("wall_subdivision", "needs wall_pressure = \"extrapolated\" (an EOS wall pressure reads the denser wall as compressed)");
   c.surfaceAsymmetry = t.number("surface_asymmetry", 0.0);
   if (c.surfaceAsymmetry < 0.0) t.fail("surface_asymmetry", "must be >= 0 (0: eq. (22) alone)");
   // "pairwise" in both presets: "normal" removes the wall friction of the pairwise term

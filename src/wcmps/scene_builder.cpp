@@ -62,7 +62,7 @@ double fluidSideDistance(const std::vector<WallSpec>& walls, const Vec2& p) {
 }
 
 void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int dummyLayers,
-                      const std::vector<WallSpec>& allWalls, double shift) {
+                      const std::vector<WallSpec>& allWalls, double shift, int subdivision) {
   const geometry::Polyline line = asPolyline(wall);
   const double toSolid = wall.fluidOnLeft ? -1.0 : 1.0;  // offset sign towards the solid
   OccupancyGrid taken = occupancyOf(ps, spacing);
@@ -72,12 +72,15 @@ void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int d
     // centre of its solid cell (shift 1/2) or on the node (shift 0).
     const double depth = (layer + shift) * spacing;
     const geometry::Polyline offsetLine = line.offset(toSolid * depth);
-    for (const Vec2& q : offsetLine.resample(spacing, shift)) {
+    // subdivision > 1: that many particles per spacing along the layer, each weighing
+    // 1/subdivision in the sums (OperatorConstants::solidWeight).
+    const double along = spacing / subdivision;
+    for (const Vec2& q : offsetLine.resample(along, shift)) {
       // Folded offsets (behind convex corners) come closer to the wall than the layer depth.
       if (line.distance(q) < depth - 0.4 * spacing) continue;
       // Behind another wall's fluid side would put solid inside the fluid.
       if (fluidSideDistance(allWalls, q) > 0.4 * spacing) continue;
-      if (taken.near(q, kMinSpacing * spacing)) continue;
+      if (taken.near(q, kMinSpacing * along)) continue;
       taken.insert(q);
       ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, q);
       if (layer == 0) {
@@ -184,7 +187,7 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
 
 Particles buildParticles(const CaseConfig& c) {
   Particles ps;
-  for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, c.walls, c.cellShift());
+  for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, c.walls, c.cellShift(), c.wallSubdivision);
   for (const auto& b : c.fluid) addFluidBlock(ps, b, c);
   OpenBoundaries(c).addInitialParticles(ps);
   return ps;

@@ -25,7 +25,7 @@ namespace wcmps {
 [[nodiscard]] double fluidSideDistance(const std::vector<WallSpec>& walls, const Vec2& p);
 
 void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int dummyLayers,
-                      const std::vector<WallSpec>& allWalls, double shift);
+                      const std::vector<WallSpec>& allWalls, double shift, int subdivision = 1);
 void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c);
 
 [[nodiscard]] Particles buildParticles(const CaseConfig& c);

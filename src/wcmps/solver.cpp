@@ -38,6 +38,7 @@ OperatorConstants operatorConstants(const CaseConfig& c) {
   k.reLaplacian = c.reLaplacianMetres();
   k.density = latticeConstants(c.spacing, k.reDensity);
   k.laplacian = latticeConstants(c.spacing, k.reLaplacian);
+  k.solidWeight = 1.0 / c.wallSubdivision;
   return k;
 }
 

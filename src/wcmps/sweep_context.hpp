@@ -16,6 +16,10 @@ struct OperatorConstants {
   double reLaplacian = 0.0;  // m
   LatticeConstants density;    // n0 at reDensity
   LatticeConstants laplacian;  // n0 and lambda at reLaplacian
+  double solidWeight = 1.0;    // weight of a wall or dummy particle: 1 / [mps] wall_subdivision
+  [[nodiscard]] double weightOf(Kind kind) const noexcept {
+    return kind == Kind::Wall || kind == Kind::Dummy ? solidWeight : 1.0;
+  }
 };
 
 // Per-step scratch arrays, sized once, reused every step.

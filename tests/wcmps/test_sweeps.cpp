@@ -4,6 +4,7 @@
 // nu <lap u> (11), on a jittered lattice in open water and next to a wall with dummy
 // layers; the wall-law branch against the log law (23) itself; the extrapolated wall
 // pressure (physics/wall_pressure.hpp) against rho g h under still water.
+#include "wcmps/kernel.hpp"
 #include "wcmps/lattice_constants.hpp"
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/operators.hpp"
@@ -200,5 +201,42 @@ TEST(Sweeps, NormalOnlyWallForceHasNoTangentialPart) {
     EXPECT_EQ(normal.x(), 0.0) << "offset " << offset;
     EXPECT_NEAR(normal.y(), pairwise.y(), 1e-12 * pairwise.y()) << "offset " << offset;
     EXPECT_GT(normal.y(), 0.0);  // pushed off the wall
+  }
+}
+
+TEST(Sweeps, SubdividedWallFillsTheKernelAsTheLatticeDoes) {
+  // A fluid particle dl/2 above a flat wall line, wall layers at (k + 1/2) dl below it:
+  // with 2 or 4 wall particles per spacing, each weighing 1/subdivision, the wall's
+  // share of n is the one-per-spacing wall's averaged over where the particle sits
+  // along it (within 1 %), and it no longer swings with that position.
+  auto wallShare = [](int subdivision, double offset) {
+    Particles ps;
+    ps.add(Kind::Fluid, Vec2(offset * kDl, 0.5 * kDl));
+    for (int layer = 0; layer <= 3; ++layer)
+      for (int i = -6 * subdivision; i <= 6 * subdivision; ++i)
+        ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, Vec2((i + 0.5) * kDl / subdivision, -(layer + 0.5) * kDl));
+    OperatorConstants k;
+    k.spacing = kDl;
+    k.reDensity = 2.1 * kDl;
+    k.density = latticeConstants(kDl, k.reDensity);
+    k.solidWeight = 1.0 / subdivision;
+    double n = 0.0;
+    for (std::size_t j = 1; j < ps.size(); ++j)
+      n += kernelWeight((ps.position(j) - ps.position(0)).norm(), k.reDensity) * k.weightOf(ps.kind[j]);
+    return n / k.density.n0;
+  };
+  double mean1 = 0.0, min1 = 1e9, max1 = -1e9;
+  for (int m = 0; m < 20; ++m) {
+    const double s = wallShare(1, m / 20.0);
+    mean1 += s / 20.0, min1 = std::min(min1, s), max1 = std::max(max1, s);
+  }
+  for (const int subdivision : {2, 4}) {
+    double min = 1e9, max = -1e9;
+    for (int m = 0; m < 20; ++m) {
+      const double s = wallShare(subdivision, m / 20.0);
+      EXPECT_NEAR(s / mean1, 1.0, 0.01) << "subdivision " << subdivision << " offset " << m / 20.0;
+      min = std::min(min, s), max = std::max(max, s);
+    }
+    EXPECT_LT(max - min, 0.5 * (max1 - min1)) << "subdivision " << subdivision;
   }
 }

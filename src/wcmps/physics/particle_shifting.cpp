@@ -29,7 +29,7 @@ double shiftParticles(Particles& ps, const NeighbourList& list, const OperatorCo
       if (ps.kind[j] == Kind::Storage || r2 <= 0.0) return;
       const double r = std::sqrt(r2), s = 1.0 - r * inverseRe;
       // W'(r) (r_i - r_j)/r with W' = -3 s^2 / r_e and (dx, dy) = r_j - r_i.
-      const double f = 3.0 * s * s * inverseRe / r;
+      const double f = 3.0 * s * s * inverseRe / r * k.weightOf(ps.kind[j]);
       gx += f * dx;
       gy += f * dy;
       if (ps.kind[j] == Kind::Fluid && ps.surface[j]) nearSurface = true;

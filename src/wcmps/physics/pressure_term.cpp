@@ -21,8 +21,8 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
     const Kind ki = ps.kind[i];
     if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
     double n = 0.0, mx = 0.0, my = 0.0;
-    list.forEachWithin(ps, i, re2, [&](std::size_t, double dx, double dy, double r2) {
-      const double w = kernelWeightInside(r2, inverseRe);
+    list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+      const double w = kernelWeightInside(r2, inverseRe) * k.weightOf(ps.kind[j]);
       n += w;
       mx += w * dx;
       my += w * dy;
@@ -56,7 +56,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
     double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
     list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
       if (ps.kind[j] == Kind::Dummy) return;
-      const double e = kernelWeightInside(r2, inverseRe) / r2;
+      const double e = kernelWeightInside(r2, inverseRe) / r2 * k.weightOf(ps.kind[j]);
       if (wallNormalOnly && ps.kind[j] == Kind::Wall) {
         // Only the part of r_ij along the wall's normal: a smooth wall exerts no
         // tangential pressure force (pressure_term.hpp).

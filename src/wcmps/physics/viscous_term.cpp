@@ -23,7 +23,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
       const double ui = ps.u[ii], vi = ps.v[ii];
       VelocityGradient g;
       list.forEachWithin(ps, ii, re2, [&](std::size_t j, double dx, double dy, double r2) {
-        const double f = kernelWeightInside(r2, inverseRe) / r2;
+        const double f = kernelWeightInside(r2, inverseRe) / r2 * k.weightOf(ps.kind[j]);
         const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
         g.dudx += du * dx * f;
         g.dudy += du * dy * f;
@@ -58,7 +58,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
       const Kind kj = ps.kind[j];
       const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
       const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
-      const double w = nuij * kernelWeightInside(r2, inverseRe);
+      const double w = nuij * kernelWeightInside(r2, inverseRe) * (solid ? k.solidWeight : 1.0);
       (solid ? wx : fx) += (ps.u[j] - ui) * w;
       (solid ? wy : fy) += (ps.v[j] - vi) * w;
       if (kj == Kind::Wall && r2 < nearestR2) {
