@@ -610,6 +610,16 @@ def _f(x, d=3):
     return fmt(x, d) if x is not None else ""
 
 
+def _row(cells):
+    """A markdown table row."""
+    return "| " + " | ".join(cells) + " |"
+
+
+def _head(columns):
+    """A markdown table's header row and its rule."""
+    return [_row(columns), "|" + "---|" * len(columns)]
+
+
 def _pct(x):
     return "" if x is None or not np.isfinite(x) else f"{x:+.1f}"
 
@@ -652,8 +662,9 @@ def render(entries, meta):
               "(triangular weights, which cancel an odd–even row oscillation of the pressure). "
               "Error in % of the local ρg(S − y) and of ρgH; std: of the frame values over "
               "time, % of ρgH. Probes: the case's kernel-interpolated probes at x = 0.5 m, fixed y.", "",
-              "| Δl [m] | S [m] | err 1/4 [% local] | err 1/2 | err 3/4 | err 1/4 [% ρgH] | err 1/2 | err 3/4 | std 1/4 [% ρgH] | std 1/2 | std 3/4 | probes err [% local] q / h / tq | CPU [s] | note |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              *_head(["Δl [m]", "S [m]", "err 1/4 [% local]", "err 1/2", "err 3/4", "err 1/4 [% ρgH]",
+                     "err 1/2", "err 3/4", "std 1/4 [% ρgH]", "std 1/2", "std 3/4",
+                     "probes err [% local] q / h / tq", "CPU [s]", "note"])]
         for e in hy:
             m = e.get("metrics") or {}
             lv = m.get("levels", {})
@@ -665,7 +676,7 @@ def render(entries, meta):
             prb = m.get("probes", {})
             cells.append(" / ".join(_pct(prb[p]["error_pct_local"]) for p in prb))
             cells += [_f(e.get("cpu_s")), status_of(e)]
-            L.append("| " + " | ".join(cells) + " |")
+            L.append(_row(cells))
             for f, d in lv.items():
                 put(e, f"hydrostatic.p_error_local@{f}", d["error_pct_local"], unit="%",
                     note="time-mean p vs rho g (S - y), % of local rho g (S - y)")
@@ -684,13 +695,12 @@ def render(entries, meta):
               "(column width, column height 2a). Compare with Martin & Moyce (1952), n² = 2 "
               "(their plot of Z against T; not tabulated here). T* after the front reaches the "
               "far wall: empty.", "",
-              "| Δl [m] | " + " | ".join(f"Z*({t:g})" for t in DAM_T_STAR) + " | CPU [s] | note |",
-              "|---|" + "---|" * len(DAM_T_STAR) + "---|---|"]
+              *_head(["Δl [m]"] + [f"Z*({t:g})" for t in DAM_T_STAR] + ["CPU [s]", "note"])]
         for e in db:
             m = e.get("metrics") or {}
             z = m.get("Z_star", {})
-            L.append("| " + " | ".join([_f(e["spacing_m"])] + [_f(z.get(f"{t:g}")) for t in DAM_T_STAR]
-                                       + [_f(e.get("cpu_s")), status_of(e)]) + " |")
+            L.append(_row([_f(e["spacing_m"])] + [_f(z.get(f"{t:g}")) for t in DAM_T_STAR]
+                                       + [_f(e.get("cpu_s")), status_of(e)]))
             for t in DAM_T_STAR:
                 if f"{t:g}" in z:
                     put(e, f"dambreak.Z_star@T*={t:g}", z[f"{t:g}"], note="Z* = x_front / a")
@@ -716,8 +726,9 @@ def render(entries, meta):
               "edge). C line: C from the comparison tool's surface line over x_head ± H_d/4 (the "
               "study's hyd.discharge_coefficient). Nappe: RMSE of the time-mean surface against the lines' reference "
               "(USACE upper nappe, H/H_d = 1).", "",
-              "| scene | Δl [m] | gauge | x [m] | η [m] | H_e [m] | H_e/H_d | C | C WES | C err [%] | C line | crest row |u| [m/s] | √(2g(H_e−y)) | ratio | row y [m] | area fraction | nappe RMSE [mm] | CPU [s] | note |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              *_head(["scene", "Δl [m]", "gauge", "x [m]", "η [m]", "H_e [m]", "H_e/H_d", "C", "C WES",
+                     "C err [%]", "C line", "crest row \\|u\\| [m/s]", "√(2g(H_e−y))", "ratio", "row y [m]",
+                     "area fraction", "nappe RMSE [mm]", "CPU [s]", "note"])]
         for e in og:
             m = e.get("metrics") or {}
             gauges = m.get("gauges") or {"": {}}
@@ -739,7 +750,7 @@ def render(entries, meta):
                               _f(e.get("cpu_s")), status_of(e)]
                 else:
                     cells += [""] * 9
-                L.append("| " + " | ".join(cells) + " |")
+                L.append(_row(cells))
                 first = False
                 if gm:
                     put(e, f"ogee.{gname}.eta", gm["eta_m"], unit="m", note="surface above the crest apex")
@@ -765,16 +776,16 @@ def render(entries, meta):
               "particle + Δl/2 minus the bed; against the paper's measured 0.447 / 0.378 m and "
               "hydrostatic critical-flow theory (y + q²/2gy² = z_hump + 1.5 y_c). "
               "Line: the same from the comparison tool's surface line (the study's hyd.upstream_depth_m).", "",
-              "| scene | Δl [m] | depth [m] | paper [m] | err [%] | theory [m] | err [%] | line [m] | CPU [s] | note |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              *_head(["scene", "Δl [m]", "depth [m]", "paper [m]", "err [%]", "theory [m]", "err [%]",
+                     "line [m]", "CPU [s]", "note"])]
         for e in cb:
             m = e.get("metrics") or {}
             u = m.get("upstream_depth", {})
-            L.append("| " + " | ".join([e["scene"], _f(e["spacing_m"]), _f(u.get("depth_m"), 4),
+            L.append(_row([e["scene"], _f(e["spacing_m"]), _f(u.get("depth_m"), 4),
                                         _f(u.get("paper_m")), _pct(u.get("error_pct_paper")),
                                         _f(u.get("theory_m"), 4), _pct(u.get("error_pct_theory")),
                                         _f((m.get("hyd") or {}).get("upstream_depth_m"), 4),
-                                        _f(e.get("cpu_s")), status_of(e)]) + " |")
+                                        _f(e.get("cpu_s")), status_of(e)]))
             if u:
                 put(e, "curved.upstream_depth", u["depth_m"], reference=u["paper_m"],
                     error_pct=u["error_pct_paper"], unit="m", note="paper")
@@ -782,13 +793,13 @@ def render(entries, meta):
                     error_pct=u["error_pct_theory"], unit="m", note="critical-flow theory")
         L.append("")
 
-    L += ["## Runs", "", "| scene | level | Δl [m] | run | status | particles | steps | CPU [s] | wall [s] | reused | est. CPU [s] |",
-          "|---|---|---|---|---|---|---|---|---|---|---|"]
+    L += ["## Runs", ""] + _head(["scene", "level", "Δl [m]", "run", "status", "particles", "steps",
+                                  "CPU [s]", "wall [s]", "reused", "est. CPU [s]"])
     for e in entries:
-        L.append("| " + " | ".join([e["scene"], e["level"], _f(e["spacing_m"]), e.get("run", ""),
+        L.append(_row([e["scene"], e["level"], _f(e["spacing_m"]), e.get("run", ""),
                                     e.get("status") or status_of(e), _f(e.get("particles")),
                                     _f(e.get("steps")), _f(e.get("cpu_s")), _f(e.get("wall_s")),
-                                    _f(e.get("reused")), _f(e.get("estimated_cpu_s"))]) + " |")
+                                    _f(e.get("reused")), _f(e.get("estimated_cpu_s"))]))
         put(e, "cpu_s", e.get("cpu_s"), unit="s", note=e.get("status") or e.get("note", ""))
     L.append("")
     return "\n".join(L), csv_rows
