@@ -37,7 +37,6 @@ import os
 import re
 import subprocess
 import sys
-import threading
 import time
 import tomllib
 import xml.etree.ElementTree as ET
@@ -45,10 +44,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import fmt, json_sha256, read_json, results_root, write_json, write_text
+from .common import console_log, fmt, json_sha256, read_json, results_root, write_json, write_text
 from .comparison import compare, hydraulics
 from . import executors
-from .runner import Context, RunSpec, kill_all, run_many
+from .runner import Context, RunSpec, run_many
 from .scenes import G, LEVELS, discharge_coefficient, energy_head, level_order, load_scene
 
 RHO = 1000.0
@@ -882,23 +881,14 @@ def main(argv=None):
             print(f"{scene:18s} {level:7s} {'run' if run else note}"
                   + (f"  (est. {estimated_cpu_s(scene, level):.0f} CPU s)" if run else ""))
         return 0
-    lock = threading.Lock()
-
-    def log(msg):
-        with lock:
-            print(f"[accuracy {time.strftime('%H:%M:%S')}] {msg}", flush=True)
-
-    try:
-        entries, meta, md = run_battery(levels, sets, variant, scenes, a.jobs or 1, a.budget,
-                                        a.results, log, force=a.force, only=only,
-                                        executor=executor)
-    except executors.SlurmError as e:
-        print(f"accuracy: {e}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        kill_all()
-        print("accuracy: interrupted; finished runs are kept and will be reused", file=sys.stderr)
-        return 130
+    log = console_log("accuracy")
+    done, code = executors.run_guarded(
+        "accuracy", lambda: run_battery(levels, sets, variant, scenes, a.jobs or 1, a.budget,
+                                        a.results, log, force=a.force, only=only, executor=executor),
+        interrupted="interrupted; finished runs are kept and will be reused")
+    if code is not None:
+        return code
+    entries, meta, md = done
     print(md)
     out = Path(a.results or results_root()) / "accuracy" / variant
     log(f"wrote {out}/table.md, table.csv, accuracy.json")

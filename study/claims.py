@@ -16,15 +16,14 @@ import csv
 import math
 import statistics
 import sys
-import threading
 import time
 from pathlib import Path
 
-from .common import fmt, have_openfoam, read_json, results_root, write_text
+from .common import console_log, fmt, have_openfoam, read_json, results_root, write_text
 from .comparison import compare, curve_values
 from .report import METHOD_LABEL, _table, read_csv
 from . import executors
-from .runner import Context, RunSpec, kill_all, run_many
+from .runner import Context, RunSpec, run_many
 from .scenes import level_order, load_scene
 from .stability import fixed_inlet_case
 
@@ -482,14 +481,10 @@ def main(argv=None):
     results = Path(a.results or results_root())
     results.mkdir(parents=True, exist_ok=True)
     ctx = Context().snapshot(results / ".bin")
-    lock = threading.Lock()
-
-    def log(msg):
-        with lock:
-            print(f"[claims {time.strftime('%H:%M:%S')}] {msg}", flush=True)
-
+    log = console_log("claims")
     which = set(a.claims.split(","))
-    try:
+
+    def claims():
         c1 = claim_inlet(ctx, results, jobs, a.np, log, a.inlet_pairs.split(","),
                          executor) if "1" in which else []
         c2 = None
@@ -508,12 +503,12 @@ def main(argv=None):
         scenes = a.study_scenes.split(",") if a.study_scenes else sorted(
             p.parent.name for p in results.glob("*/runs.csv"))
         c3 = claim_accuracy(results, scenes) if "3" in which else []
-    except executors.SlurmError as e:
-        print(f"claims: {e}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        kill_all()
-        return 130
+        return c1, c2, c3
+
+    done, code = executors.run_guarded("claims", claims)
+    if code is not None:
+        return code
+    c1, c2, c3 = done
     meta = {"command": " ".join(["scripts/claims"] + (argv if argv is not None else sys.argv[1:])),
             "results": str(results), "wcmps": str(ctx.wcmps)}
     write_claims(results / "claims.md", c1, c2, c3, meta)

@@ -5,6 +5,8 @@ import math
 import os
 import shutil
 import subprocess
+import threading
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -160,3 +162,14 @@ def fmt(x, digits=3):
             return f"{x:.{digits}g}" if a < 10 ** digits else f"{x:.0f}"
         return f"{x:.{digits - 1}e}"
     return str(x)
+
+
+def console_log(tool):
+    """log(msg) for a command-line tool: '[tool HH:MM:SS] msg', whole lines from any thread."""
+    lock = threading.Lock()
+
+    def log(msg):
+        with lock:
+            print(f"[{tool} {time.strftime('%H:%M:%S')}] {msg}", flush=True)
+
+    return log

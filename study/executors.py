@@ -18,6 +18,7 @@ import re
 import shlex
 import shutil
 import subprocess
+import sys
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
@@ -460,3 +461,18 @@ def _last_line(path):
     except OSError:
         return ""
     return lines[-1] if lines else ""
+
+
+def run_guarded(tool, work, interrupted=None):
+    """(work(), None), or (None, exit code): 2 when Slurm refused a job (its message
+    printed), 130 on Ctrl-C (every run stopped; `interrupted`, when given, printed)."""
+    try:
+        return work(), None
+    except SlurmError as e:
+        print(f"{tool}: {e}", file=sys.stderr)
+        return None, 2
+    except KeyboardInterrupt:
+        kill_all()
+        if interrupted:
+            print(f"{tool}: {interrupted}", file=sys.stderr)
+        return None, 130

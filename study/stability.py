@@ -23,17 +23,16 @@ import argparse
 import math
 import re
 import sys
-import threading
 import time
 import tomllib
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
-from .common import fmt, have_openfoam, read_json, results_root, write_json, write_text
+from .common import console_log, fmt, have_openfoam, read_json, results_root, write_json, write_text
 from .comparison import compare, curve_values
 from . import executors
-from .runner import Context, RunSpec, kill_all, run_many
+from .runner import Context, RunSpec, run_many
 from .scenes import FOAM_LEVELS, LEVELS, load_scene
 
 THRESHOLDS = {
@@ -521,21 +520,12 @@ def main(argv=None):
         print("stability: no foam case or no interFoam: MPS only", file=sys.stderr)
         methods = [m for m in methods if m != "vof"]
     only = set(a.sweeps.split(",")) if a.sweeps else None
-    lock = threading.Lock()
-
-    def log(msg):
-        with lock:
-            print(f"[stability {time.strftime('%H:%M:%S')}] {msg}", flush=True)
-
-    try:
-        res = run_stability(scene, methods, a.jobs or 1, a.end_time, a.np, a.results, only,
-                            a.timeout, log, dry_run=a.dry_run, executor=executor)
-    except executors.SlurmError as e:
-        print(f"stability: {e}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        kill_all()
-        return 130
+    log = console_log("stability")
+    res, code = executors.run_guarded(
+        "stability", lambda: run_stability(scene, methods, a.jobs or 1, a.end_time, a.np, a.results, only,
+                                           a.timeout, log, dry_run=a.dry_run, executor=executor))
+    if code is not None:
+        return code
     if res is None:
         return 0
     rows, meta = res

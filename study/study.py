@@ -12,15 +12,14 @@ import argparse
 import math
 import os
 import sys
-import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from . import executors, report
-from .common import have_openfoam, results_root, write_json
+from .common import console_log, have_openfoam, results_root, write_json
 from .comparison import compare, hydraulics
-from .runner import Context, RunSpec, kill_all, run_many
+from .runner import Context, RunSpec, run_many
 from .scenes import FOAM_LEVELS, LEVELS, level_order, load_scene, paired_scenes
 
 BASE_COLUMNS = ["scene", "method", "level", "run", "spacing_m", "size", "size_kind", "steps",
@@ -203,23 +202,15 @@ def main(argv=None):
     if scene.lines is None:
         ap.error(f"no compare/lines/{scene.name}.toml")
 
-    lock = threading.Lock()
-
-    def log(msg):
-        with lock:
-            print(f"[study {time.strftime('%H:%M:%S')}] {msg}", flush=True)
-
-    try:
-        rows, meta = run_study(scene, levels, methods, a.np, a.jobs or 1, a.end_time, a.results,
-                               a.force, not a.no_plots, log, timeout_s=a.timeout,
-                               vof_mesh=a.vof_mesh, executor=executor)
-    except executors.SlurmError as e:
-        print(f"study: {e}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        kill_all()
-        print("study: interrupted; finished runs are kept and will be reused", file=sys.stderr)
-        return 130
+    log = console_log("study")
+    done, code = executors.run_guarded(
+        "study", lambda: run_study(scene, levels, methods, a.np, a.jobs or 1, a.end_time, a.results,
+                                   a.force, not a.no_plots, log, timeout_s=a.timeout,
+                                   vof_mesh=a.vof_mesh, executor=executor),
+        interrupted="interrupted; finished runs are kept and will be reused")
+    if code is not None:
+        return code
+    rows, meta = done
     out = Path(a.results or results_root()) / scene.name
     bad = [r for r in rows if r["status"] != "ok"]
     log(f"{len(rows)} runs ({sum(1 for r in rows if r.get('reused'))} reused), "
