@@ -165,7 +165,7 @@ std::optional<Instability> Solver::correct() {
 
 void Solver::shift() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Shifting)]);
-  const ShiftingSettings settings{true, config_.shiftingCoefficient, config_.flowSpeedScale(), config_.shiftingVelocityCorrection};
+  const ShiftingSettings settings{config_.shiftingCoefficient, config_.flowSpeedScale(), config_.shiftingVelocityCorrection};
   shiftParticles(particles_, neighbours_, constants_, settings, dt_.dt, scratch_);
 }
 

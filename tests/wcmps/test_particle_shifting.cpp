@@ -38,7 +38,7 @@ void numberDensity(test::Scene& s) {
   numberDensityAndPressure(s.ps, s.list, s.k, eos, 0.8, 0.0);
 }
 
-const ShiftingSettings kShifting{true, 2.0, 1.0, true};
+const ShiftingSettings kShifting{2.0, 1.0, true};
 }  // namespace
 
 TEST(ParticleShifting, LeavesAPerfectLatticeAlone) {

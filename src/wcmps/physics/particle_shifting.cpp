@@ -7,32 +7,47 @@
 
 namespace wcmps {
 
-double shiftParticles(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                      const ShiftingSettings& settings, double dt, Scratch& scratch) {
+void shiftParticles(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
+                    const ShiftingSettings& settings, double dt, Scratch& scratch) {
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double diffusion = settings.coefficient * 0.5 * re * settings.speed * dt;  // A h U dt
   const double cap = 0.1 * k.spacing;
   const double scale = diffusion / k.density.n0;
   const bool correctVelocity = settings.correctVelocity;
-  double largest = 0.0;
   // Shifts first, from the positions as they are; then all particles move at once.
-#pragma omp parallel for schedule(static) reduction(max : largest)
+#pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
-    scratch.shiftX[i] = 0.0;
-    scratch.shiftY[i] = 0.0;
+    scratch.shiftX[i] = scratch.shiftY[i] = 0.0;
+    scratch.shiftU[i] = scratch.shiftV[i] = 0.0;
     if (!ps.isFluid(i)) continue;
+    // One pass over the neighbours: grad C, and for the velocity correction the
+    // renormalised grad u = M^-1 sum w (u_j - u_i) r_ij / r^2, M = sum w r_ij r_ij / r^2,
+    // over fluid neighbours (exact for a linear field next to a wall or the surface).
     double gx = 0.0, gy = 0.0;
+    double mxx = 0.0, mxy = 0.0, myy = 0.0, gux = 0.0, guy = 0.0, gvx = 0.0, gvy = 0.0;
     bool nearSurface = ps.surface[i] != 0;
     list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
-      if (ps.kind[j] == Kind::Storage || r2 <= 0.0) return;
+      const Kind kj = ps.kind[j];
+      if (kj == Kind::Storage || r2 <= 0.0) return;
       const double r = std::sqrt(r2), s = 1.0 - r * inverseRe;
       // W'(r) (r_i - r_j)/r with W' = -3 s^2 / r_e and (dx, dy) = r_j - r_i.
-      const double f = 3.0 * s * s * inverseRe / r * k.weightOf(ps.kind[j]);
+      const double f = 3.0 * s * s * inverseRe / r * k.weightOf(kj);
       gx += f * dx;
       gy += f * dy;
-      if (ps.kind[j] == Kind::Fluid && ps.surface[j]) nearSurface = true;
+      if (kj != Kind::Fluid) return;
+      if (ps.surface[j]) nearSurface = true;
+      if (!correctVelocity) return;
+      const double w = s * s * s / r2;  // kernelWeightInside(r2, 1/r_e) / r^2
+      mxx += w * dx * dx;
+      mxy += w * dx * dy;
+      myy += w * dy * dy;
+      const double du = ps.u[j] - ps.u[i], dv = ps.v[j] - ps.v[i];
+      gux += w * du * dx;
+      guy += w * du * dy;
+      gvx += w * dv * dx;
+      gvy += w * dv * dy;
     });
     double sx = -scale * gx, sy = -scale * gy;
     if (nearSurface) {
@@ -51,34 +66,15 @@ double shiftParticles(Particles& ps, const NeighbourList& list, const OperatorCo
     }
     scratch.shiftX[i] = sx;
     scratch.shiftY[i] = sy;
-    largest = std::max(largest, std::min(size, cap));
-    // The velocity carried to the new position, u(r + dr) = u + (dr . grad) u, with grad u
-    // from the fluid neighbours, renormalised (M^-1 sum w (u_j - u_i) r_ij / r^2,
-    // M = sum w r_ij r_ij / r^2) so that it is exact for a linear field next to a wall or
-    // the surface: without it, shifting across a shear layer mixes the layers' velocities.
-    double mxx = 0.0, mxy = 0.0, myy = 0.0, gux = 0.0, guy = 0.0, gvx = 0.0, gvy = 0.0;
-    list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
-      if (ps.kind[j] != Kind::Fluid || r2 <= 0.0) return;
-      const double w = kernelWeightInside(r2, inverseRe) / r2;
-      mxx += w * dx * dx;
-      mxy += w * dx * dy;
-      myy += w * dy * dy;
-      const double du = ps.u[j] - ps.u[i], dv = ps.v[j] - ps.v[i];
-      gux += w * du * dx;
-      guy += w * du * dy;
-      gvx += w * dv * dx;
-      gvy += w * dv * dy;
-    });
+    // The velocity carried to the new position, u(r + dr) = u + (dr . grad) u: without it,
+    // shifting across a shear layer mixes the layers' velocities.
     const double det = mxx * myy - mxy * mxy;
-    if (det > 1e-6 * (mxx + myy) * (mxx + myy)) {
+    if (correctVelocity && det > 1e-6 * (mxx + myy) * (mxx + myy)) {
       // grad u = M^-1 b for each component (M symmetric).
       const double ux = (myy * gux - mxy * guy) / det, uy = (mxx * guy - mxy * gux) / det;
       const double vx = (myy * gvx - mxy * gvy) / det, vy = (mxx * gvy - mxy * gvx) / det;
       scratch.shiftU[i] = sx * ux + sy * uy;
       scratch.shiftV[i] = sx * vx + sy * vy;
-    } else {
-      scratch.shiftU[i] = 0.0;
-      scratch.shiftV[i] = 0.0;
     }
   }
 #pragma omp parallel for schedule(static)
@@ -87,12 +83,9 @@ double shiftParticles(Particles& ps, const NeighbourList& list, const OperatorCo
     if (!ps.isFluid(i)) continue;
     ps.x[i] += scratch.shiftX[i];
     ps.y[i] += scratch.shiftY[i];
-    if (correctVelocity) {
-      ps.u[i] += scratch.shiftU[i];
-      ps.v[i] += scratch.shiftV[i];
-    }
+    ps.u[i] += scratch.shiftU[i];
+    ps.v[i] += scratch.shiftV[i];
   }
-  return largest / k.spacing;
 }
 
 }  // namespace wcmps

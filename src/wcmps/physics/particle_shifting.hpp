@@ -23,15 +23,14 @@
 namespace wcmps {
 
 struct ShiftingSettings {
-  bool enabled = false;
   double coefficient = 2.0;  // A
   double speed = 0.0;        // U, m/s: the case's largest flow speed
   bool correctVelocity = true;  // u += (delta r . grad) u
 };
 
-// Moves fluid particles by their shift (velocities unchanged); returns the largest
-// shift in spacings.
-double shiftParticles(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                      const ShiftingSettings& settings, double dt, Scratch& scratch);
+// Moves fluid particles by their shift, and their velocity with them when
+// correctVelocity.
+void shiftParticles(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
+                    const ShiftingSettings& settings, double dt, Scratch& scratch);
 
 }  // namespace wcmps

@@ -58,7 +58,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
       const Kind kj = ps.kind[j];
       const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
       const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
-      const double w = nuij * kernelWeightInside(r2, inverseRe) * (solid ? k.solidWeight : 1.0);
+      const double w = nuij * kernelWeightInside(r2, inverseRe) * k.weightOf(kj);
       (solid ? wx : fx) += (ps.u[j] - ui) * w;
       (solid ? wy : fy) += (ps.v[j] - vi) * w;
       if (kj == Kind::Wall && r2 < nearestR2) {
