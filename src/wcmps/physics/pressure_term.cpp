@@ -15,30 +15,39 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
   const double asymmetry2 = asymmetry * asymmetry * k.spacing * k.spacing;
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   double maxError = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : maxError)
-  for (long il = 0; il < count; ++il) {
-    const auto i = static_cast<std::size_t>(il);
-    const Kind ki = ps.kind[i];
-    if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
-    double n = 0.0, mx = 0.0, my = 0.0;
-    list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
-      const double w = kernelWeightInside(r2, inverseRe) * k.weightOf(ps.kind[j]);
-      n += w;
-      mx += w * dx;
-      my += w * dy;
+  withOption(k.solidWeight != 1.0, [&](auto weighted) {
+    withOption(asymmetry > 0.0, [&](auto asymmetric) {
+      double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+      for (long il = 0; il < count; ++il) {
+        const auto i = static_cast<std::size_t>(il);
+        const Kind ki = ps.kind[i];
+        if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
+        double n = 0.0, mx = 0.0, my = 0.0;
+        list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+          double w = kernelWeightInside(r2, inverseRe);
+          if constexpr (weighted) w *= k.weightOf(ps.kind[j]);
+          n += w;
+          if constexpr (asymmetric) {
+            mx += w * dx;
+            my += w * dy;
+          }
+        });
+        ps.n[i] = n;
+        bool surface = isFreeSurface(n, n0, beta);
+        if constexpr (asymmetric) surface = surface && mx * mx + my * my > asymmetry2 * n * n;
+        ps.surface[i] = surface ? 1 : 0;
+        const double p = surface ? 0.0 : eos.pressure(n, n0);
+        // Buffer particles keep their prescribed hydrostatic pressure unless they are
+        // compressed past it: a kinematic buffer particle that runs into slower fluid at
+        // the surface (both p = 0 there) would otherwise close in to half a spacing and
+        // fire the fluid particle off (measured in the channel: 2.6 m/s at t = 1.48 s).
+        ps.p[i] = ki == Kind::InflowBuffer ? std::max(ps.p[i], p) : p;
+        if (ki == Kind::Fluid && !surface) largest = std::max(largest, std::abs(n / n0 - 1.0));
+      }
+      maxError = largest;
     });
-    ps.n[i] = n;
-    const bool surface = isFreeSurface(n, n0, beta) &&
-                         (asymmetry <= 0.0 || mx * mx + my * my > asymmetry2 * n * n);
-    ps.surface[i] = surface ? 1 : 0;
-    const double p = surface ? 0.0 : eos.pressure(n, n0);
-    // Buffer particles keep their prescribed hydrostatic pressure unless they are
-    // compressed past it: a kinematic buffer particle that runs into slower fluid at
-    // the surface (both p = 0 there) would otherwise close in to half a spacing and
-    // fire the fluid particle off (measured in the channel: 2.6 m/s at t = 1.48 s).
-    ps.p[i] = ki == Kind::InflowBuffer ? std::max(ps.p[i], p) : p;
-    if (ki == Kind::Fluid && !surface) maxError = std::max(maxError, std::abs(n / n0 - 1.0));
-  }
+  });
   return maxError;
 }
 
@@ -48,36 +57,43 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double scale = -kDimensions / (k.density.n0 * rho0);
 
+  withOption(k.solidWeight != 1.0, [&](auto weighted) {
+    withOption(wallNormalOnly, [&](auto normalOnly) {
 #pragma omp parallel for schedule(static)
-  for (long il = 0; il < count; ++il) {
-    const auto i = static_cast<std::size_t>(il);
-    if (!ps.isFluid(i)) continue;
-    double pMin = ps.p[i];
-    double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
-    list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
-      if (ps.kind[j] == Kind::Dummy) return;
-      const double e = kernelWeightInside(r2, inverseRe) / r2 * k.weightOf(ps.kind[j]);
-      if (wallNormalOnly && ps.kind[j] == Kind::Wall) {
-        // Only the part of r_ij along the wall's normal: a smooth wall exerts no
-        // tangential pressure force (pressure_term.hpp).
-        const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;
-        dx = along * nx;
-        dy = along * ny;
+      for (long il = 0; il < count; ++il) {
+        const auto i = static_cast<std::size_t>(il);
+        if (!ps.isFluid(i)) continue;
+        double pMin = ps.p[i];
+        double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
+        list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+          if (ps.kind[j] == Kind::Dummy) return;
+          double e = kernelWeightInside(r2, inverseRe) / r2;
+          if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
+          if constexpr (normalOnly) {
+            if (ps.kind[j] == Kind::Wall) {
+              // Only the part of r_ij along the wall's normal: a smooth wall exerts no
+              // tangential pressure force (pressure_term.hpp).
+              const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;
+              dx = along * nx;
+              dy = along * ny;
+            }
+          }
+          const double pj = ps.p[j];
+          s1x += pj * dx * e;
+          s1y += pj * dy * e;
+          s0x += dx * e;
+          s0y += dy * e;
+          pMin = std::min(pMin, pj);
+        });
+        // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
+        const double pRef = form == PressureGradientForm::Minimum      ? pMin
+                            : form == PressureGradientForm::Difference ? ps.p[i]
+                                                                       : -ps.p[i];
+        scratch.px[i] = scale * (s1x - pRef * s0x);
+        scratch.py[i] = scale * (s1y - pRef * s0y);
       }
-      const double pj = ps.p[j];
-      s1x += pj * dx * e;
-      s1y += pj * dy * e;
-      s0x += dx * e;
-      s0y += dy * e;
-      pMin = std::min(pMin, pj);
     });
-    // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
-    const double pRef = form == PressureGradientForm::Minimum      ? pMin
-                        : form == PressureGradientForm::Difference ? ps.p[i]
-                                                                   : -ps.p[i];
-    scratch.px[i] = scale * (s1x - pRef * s0x);
-    scratch.py[i] = scale * (s1y - pRef * s0y);
-  }
+  });
 }
 
 }  // namespace wcmps

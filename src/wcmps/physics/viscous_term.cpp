@@ -14,28 +14,33 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
   const auto count = static_cast<long>(list.count());
   double nuMax = s.molecular;
   const double scale = kDimensions / k.density.n0, inverseRe = 1.0 / k.reDensity, re2 = k.reDensity * k.reDensity;
-#pragma omp parallel for schedule(static) reduction(max : nuMax)
-  for (long i = 0; i < count; ++i) {
-    if (!ps.isFluid(static_cast<std::size_t>(i))) continue;
-    double nu = s.molecular;
-    if (s.sps) {
-      const auto ii = static_cast<std::size_t>(i);
-      const double ui = ps.u[ii], vi = ps.v[ii];
-      VelocityGradient g;
-      list.forEachWithin(ps, ii, re2, [&](std::size_t j, double dx, double dy, double r2) {
-        const double f = kernelWeightInside(r2, inverseRe) / r2 * k.weightOf(ps.kind[j]);
-        const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
-        g.dudx += du * dx * f;
-        g.dudy += du * dy * f;
-        g.dvdx += dv * dx * f;
-        g.dvdy += dv * dy * f;
-      });
-      g.dudx *= scale, g.dudy *= scale, g.dvdx *= scale, g.dvdy *= scale;
-      nu += smagorinskyViscosity(g, s.smagorinsky, k.spacing);
+  withOption(k.solidWeight != 1.0, [&](auto weighted) {
+    double largest = s.molecular;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (long i = 0; i < count; ++i) {
+      if (!ps.isFluid(static_cast<std::size_t>(i))) continue;
+      double nu = s.molecular;
+      if (s.sps) {
+        const auto ii = static_cast<std::size_t>(i);
+        const double ui = ps.u[ii], vi = ps.v[ii];
+        VelocityGradient g;
+        list.forEachWithin(ps, ii, re2, [&](std::size_t j, double dx, double dy, double r2) {
+          double f = kernelWeightInside(r2, inverseRe) / r2;
+          if constexpr (weighted) f *= k.weightOf(ps.kind[j]);
+          const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
+          g.dudx += du * dx * f;
+          g.dudy += du * dy * f;
+          g.dvdx += dv * dx * f;
+          g.dvdy += dv * dy * f;
+        });
+        g.dudx *= scale, g.dudy *= scale, g.dvdx *= scale, g.dvdy *= scale;
+        nu += smagorinskyViscosity(g, s.smagorinsky, k.spacing);
+      }
+      scratch.nuEff[static_cast<std::size_t>(i)] = nu;
+      largest = std::max(largest, nu);
     }
-    scratch.nuEff[static_cast<std::size_t>(i)] = nu;
-    nuMax = std::max(nuMax, nu);
-  }
+    nuMax = largest;
+  });
   return nuMax;
 }
 
@@ -58,7 +63,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
       const Kind kj = ps.kind[j];
       const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
       const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
-      const double w = nuij * kernelWeightInside(r2, inverseRe) * k.weightOf(kj);
+      const double w = nuij * kernelWeightInside(r2, inverseRe);
       (solid ? wx : fx) += (ps.u[j] - ui) * w;
       (solid ? wy : fy) += (ps.v[j] - vi) * w;
       if (kj == Kind::Wall && r2 < nearestR2) {
@@ -66,6 +71,8 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
         nearestWall = j;
       }
     });
+    wx *= k.solidWeight;  // each wall or dummy particle weighs 1 / wall_subdivision
+    wy *= k.solidWeight;
     double ax = scale * (fx + wx), ay = scale * (fy + wy);
     if (wallLaw && nearestWall < ps.size()) {
       const double nx = ps.nx[nearestWall], ny = ps.ny[nearestWall];
