@@ -56,7 +56,7 @@ def setUpModule():
     unittest.addModuleCleanup(_down)
     # --owner: should this process be killed (ctest's timeout), the cluster stops itself
     p = subprocess.run([str(SLURM_LOCAL), "up", str(CLUSTER), "--owner", str(os.getpid())],
-                       capture_output=True, text=True, timeout=300)
+                       capture_output=True, text=True, timeout=600)
     if p.returncode != 0:
         raise RuntimeError(f"scripts/slurm-local up failed ({p.returncode}):\n{p.stderr}")
     os.environ["SLURM_CONF"] = str(CLUSTER / "etc" / "slurm.conf")
