@@ -21,6 +21,7 @@ enum class PressureGradientForm {
   Minimum,     // Koshizuka & Oka: phi_i replaced by min_j phi_j, always repulsive
   Difference,  // plain eq. (9)
   Symmetric,   // p_i + p_j in place of p_j - p_i: pairwise antisymmetric, conserves momentum
+  Conservative,  // p_i + p_j with the kernel's slope -W'(r) for W/r: conserves energy too
 };
 
 // Where the particles sit relative to the geometry (method §4, solid walls).
@@ -44,6 +45,13 @@ enum class WallPressure { Eos, Extrapolated };
 //  Keep: kept everywhere.
 //  Interior: kept where no free-surface particle lies within r_e (surface_tension_clip.hpp).
 enum class Tension { Zero, Keep, Interior };
+
+// Where a fluid particle's pressure comes from.
+//  Summation: its number density (5) through the equation of state (20), p = 0 on the
+//    free surface (22) (the paper's WC-MPS).
+//  Continuity: carried by the continuity equation with pressure diffusion
+//    (physics/pressure_evolution.hpp); no surface flag enters the pressure.
+enum class DensityModel { Summation, Continuity };
 
 // The paper's scheme and the project's default, as presets of the keys above.
 enum class Scheme { Default, Paper };
@@ -149,6 +157,8 @@ struct CaseConfig {
   double surfaceAsymmetry = 0.0;     // free_surface.hpp; 0: eq. (22) alone
   int wallSubdivision = 1;          // wall and dummy particles per spacing along a wall
   bool wallForceNormal = false;      // pressure_term.hpp
+  DensityModel densityModel = DensityModel::Summation;
+  double densityDiffusion = 0.1;     // delta of physics/pressure_evolution.hpp
   bool shifting = false;             // particle_shifting.hpp
   double shiftingCoefficient = 2.0;  // A of particle_shifting.hpp
   bool shiftingVelocityCorrection = true;

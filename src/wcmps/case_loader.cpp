@@ -65,10 +65,11 @@ void readMps(TableReader t, CaseConfig& c) {
   c.wallPressure = t.string("wall_pressure", "eos", {"eos", "extrapolated"}) == "extrapolated"
                        ? WallPressure::Extrapolated
                        : WallPressure::Eos;
-  const std::string form = t.string("pressure_gradient", "symmetric", {"symmetric", "min", "difference"});
-  c.gradientForm = form == "min"        ? PressureGradientForm::Minimum
-                   : form == "symmetric" ? PressureGradientForm::Symmetric
-                                         : PressureGradientForm::Difference;
+  const std::string form = t.string("pressure_gradient", "symmetric", {"symmetric", "min", "difference", "conservative"});
+  c.gradientForm = form == "min"            ? PressureGradientForm::Minimum
+                   : form == "symmetric"    ? PressureGradientForm::Symmetric
+                   : form == "conservative" ? PressureGradientForm::Conservative
+                                            : PressureGradientForm::Difference;
   const std::string tension = t.string("negative_pressure", "zero", {"zero", "keep", "interior"});
   c.tension = tension == "keep" ? Tension::Keep : tension == "interior" ? Tension::Interior : Tension::Zero;
   c.eos.clampNegative = c.tension == Tension::Zero;
@@ -86,6 +87,15 @@ void readMps(TableReader t, CaseConfig& c) {
   // still tank's odd-even row pressure oscillation reach higher (Hydrostatic.SettlesToRhoGH
   // reads +4.0 % at 3/4 depth against its 3 %; mpsCases/README.md, "The wall force").
   c.wallForceNormal = t.string("wall_force", "pairwise", {"pairwise", "normal"}) == "normal";
+  c.densityModel = t.string("density", "summation", {"summation", "continuity"}) == "continuity"
+                       ? DensityModel::Continuity
+                       : DensityModel::Summation;
+  c.densityDiffusion = t.number("density_diffusion", 0.1);
+  if (c.densityDiffusion < 0.0) t.fail("density_diffusion", "must be >= 0 (0: no pressure diffusion)");
+  // An EOS wall reads its own number density, which a continuity-carried fluid pressure
+  // does not share: a wall particle beside the free surface would pull the water in.
+  if (c.densityModel == DensityModel::Continuity && c.wallPressure == WallPressure::Eos)
+    t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\" (an EOS wall pressure reads its own number density)");
   c.shifting = t.string("shifting", "none", {"none", "fickian"}) == "fickian";
   c.shiftingCoefficient = t.positive("shifting_coefficient", 2.0);
   c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", true);

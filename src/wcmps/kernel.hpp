@@ -21,4 +21,11 @@ namespace wcmps {
   return s * s * s;
 }
 
+// -dW/dr for a pair inside r_e: 3 (1 - r/r_e)^2 / r_e (the conservative gradient's weight,
+// physics/pressure_term.hpp).
+[[nodiscard]] inline double kernelSlopeInside(double r, double inverseRe) noexcept {
+  const double s = 1.0 - r * inverseRe;
+  return 3.0 * s * s * inverseRe;
+}
+
 }  // namespace wcmps

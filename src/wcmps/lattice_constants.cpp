@@ -8,7 +8,7 @@ namespace wcmps {
 
 LatticeConstants latticeConstants(double spacing, double re) {
   const int reach = static_cast<int>(std::ceil(re / spacing)) + 1;
-  double sumW = 0.0, sumR2W = 0.0;
+  double sumW = 0.0, sumR2W = 0.0, sumSlope = 0.0;
   for (int a = -reach; a <= reach; ++a) {
     for (int b = -reach; b <= reach; ++b) {
       if (a == 0 && b == 0) continue;
@@ -16,9 +16,11 @@ LatticeConstants latticeConstants(double spacing, double re) {
       const double w = kernelWeight(std::sqrt(r2), re);
       sumW += w;
       sumR2W += r2 * w;
+      const double r = std::sqrt(r2);
+      if (r < re) sumSlope += kernelSlopeInside(r, 1.0 / re) * r;
     }
   }
-  return {sumW, sumW > 0.0 ? sumR2W / sumW : 0.0};
+  return {sumW, sumW > 0.0 ? sumR2W / sumW : 0.0, sumSlope};
 }
 
 }  // namespace wcmps

@@ -171,6 +171,9 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
   for (std::size_t i = first; i < ps.size(); ++i) {
     double bed = block.min.y();
     if (c.bed && ps.x[i] >= c.bed->xMin() && ps.x[i] <= c.bed->xMax()) bed = std::max(bed, c.bed->bedHeight(ps.x[i]));
+    // The hydrostatic pressure itself, which a continuity-carried pressure starts from
+    // (`[mps] density = "continuity"`; the number density model reads it off n instead).
+    ps.p[i] = c.density * std::abs(c.gravity.y()) * std::max(surface - ps.y[i], 0.0);
     const double squeezed = squeeze.height(ps.y[i], std::min(bed, ps.y[i]), surface);
     // Beside a convex corner over a deep pool (the 60 deg ogee's face top, 0.43 m of water
     // under it) the column's squeeze, up to 0.2 dl, moves a fitted row straight down into

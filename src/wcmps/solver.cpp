@@ -1,6 +1,7 @@
 #include "wcmps/solver.hpp"
 
 #include "wcmps/physics/particle_shifting.hpp"
+#include "wcmps/physics/pressure_evolution.hpp"
 #include "wcmps/physics/pressure_term.hpp"
 #include "wcmps/physics/surface_tension_clip.hpp"
 #include "wcmps/physics/wall_pressure.hpp"
@@ -54,7 +55,7 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       wallDistance_(config.walls) {
   scratch_.resize(particles_.size());
   updateNeighbours();
-  numberDensityAndPressure();  // so that the state at t = 0 carries n and p
+  numberDensityAndPressure(0.0);  // so that the state at t = 0 carries n and p
   lastGood_ = particles_;
   nuMax_ = config_.viscosity;
   chooseTimeStep();
@@ -63,7 +64,7 @@ Solver::Solver(const CaseConfig& config, Particles particles)
 std::optional<Instability> Solver::step() {
   updateNeighbours();
   predict();
-  numberDensityAndPressure();
+  numberDensityAndPressure(dt_.dt);
   auto failure = correct();
   if (!failure && config_.shifting) shift();
   time_ += dt_.dt;
@@ -108,9 +109,23 @@ void Solver::predict() {
   }
 }
 
-void Solver::numberDensityAndPressure() {
+void Solver::numberDensityAndPressure(double dt) {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::NumberDensity)]);
+  const bool continuity = config_.densityModel == DensityModel::Continuity;
+  if (continuity) scratch_.pOld = particles_.p;
+  // n and the surface flags by eqs. (5) and (22) in both models (output, shifting).
   maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta, config_.surfaceAsymmetry);
+  if (continuity) {
+    const PressureEvolutionSettings settings{config_.density, config_.eos.c0, config_.densityDiffusion, config_.gravity};
+    // Buffer particles keep their prescribed pressure; fluid particles advance theirs
+    // (at t = 0, dt = 0: the initial pressure stands).
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (particles_.kind[i] == Kind::InflowBuffer) particles_.p[i] = scratch_.pOld[i];
+    evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld);
+    if (config_.eos.clampNegative || config_.eos.tensionFloor > 0.0)
+      for (std::size_t i = 0; i < particles_.size(); ++i)
+        if (particles_.isFluid(i)) particles_.p[i] = config_.eos.limitTension(particles_.p[i]);
+  }
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
   if (config_.wallPressure == WallPressure::Extrapolated)
     extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative);

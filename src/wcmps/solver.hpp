@@ -79,7 +79,7 @@ class Solver {
  private:
   void updateNeighbours();         // sort by cell, lists for the step's sweeps
   void predict();                  // (14)-(16)
-  void numberDensityAndPressure(); // (5), (20), (22)
+  void numberDensityAndPressure(double dt); // (5), (20), (22)
   std::optional<Instability> correct();  // (17) and the per-particle stability checks
   std::optional<Instability> checkWalls();
   void shift();  // particle shifting, after the correction (particle_shifting.hpp)

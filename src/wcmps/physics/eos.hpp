@@ -21,7 +21,10 @@ struct EquationOfState {
     const double ratio = n / n0;
     // gamma = 7 (the default) by multiplication: pow() was 4 % of the step.
     const double power = gamma == 7.0 ? seventh(ratio) : std::pow(ratio, gamma);
-    const double p = stiffness() * (power - 1.0);
+    return limitTension(stiffness() * (power - 1.0));
+  }
+  // p with the tension rule applied: clipped to zero, floored, or kept.
+  [[nodiscard]] double limitTension(double p) const noexcept {
     if (p >= 0.0) return p;
     if (clampNegative) return 0.0;
     return tensionFloor > 0.0 ? std::max(p, -tensionFloor) : p;

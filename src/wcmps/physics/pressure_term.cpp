@@ -55,8 +55,10 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
                           PressureGradientForm form, bool wallNormalOnly, Scratch& scratch) {
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
-  const double scale = -kDimensions / (k.density.n0 * rho0);
+  const bool conservativeForm = form == PressureGradientForm::Conservative;
+  const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
 
+  withOption(conservativeForm, [&](auto conservative) {
   withOption(k.solidWeight != 1.0, [&](auto weighted) {
     withOption(wallNormalOnly, [&](auto normalOnly) {
 #pragma omp parallel for schedule(static)
@@ -67,7 +69,13 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
         list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
           if (ps.kind[j] == Kind::Dummy) return;
-          double e = kernelWeightInside(r2, inverseRe) / r2;
+          double e;
+          if constexpr (conservative) {
+            const double r = std::sqrt(r2);
+            e = kernelSlopeInside(r, inverseRe) / r;
+          } else {
+            e = kernelWeightInside(r2, inverseRe) / r2;
+          }
           if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
           if constexpr (normalOnly) {
             if (ps.kind[j] == Kind::Wall) {
@@ -93,6 +101,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         scratch.py[i] = scale * (s1y - pRef * s0y);
       }
     });
+  });
   });
 }
 

@@ -8,6 +8,16 @@
 // are summed in one pass as  sum p_j e_ij - p^ sum e_ij,  e_ij = r_ij W / r^2.
 // [project] The Symmetric form sums (p_i + p_j) e_ij: the pair forces are equal and
 // opposite, so momentum is conserved; on a full lattice it equals (9) as well.
+// [project] The Conservative form (`pressure_gradient = "conservative"`) sums
+// (p_i + p_j) r_ij (-W'(r_ij)) / r_ij with the normalisation d / sum_lattice(-W' r) in
+// place of (p_i + p_j) r_ij W / r^2 and d / n0. It is exact for a linear pressure on the
+// full lattice like (9), and it is minus the derivative of sum_i Phi(n_i) with
+// Phi' proportional to p(n) (eq. (20)): the pressure force of a Hamiltonian particle system
+// (after Suzuki et al. 2007's Hamiltonian MPS), so an inviscid block keeps its energy. With
+// W/r the pair force is not the derivative of any function of the n_i: a free block gains
+// 22 % of its energy in 0.4 acoustic times at either time step
+// (tests/wcmps/test_conservative_gradient.cpp); in a flow that energy is particle noise,
+// which the viscous terms and the walls then take out of the mean flow.
 // [project] Wall force "normal" (`[mps] wall_force`): a wall particle's term keeps only
 // the part of r_ij along the wall's normal at j, so a wall pushes the water off but
 // never along. Why: a row sliding over the wall lattice meets a tangential force that

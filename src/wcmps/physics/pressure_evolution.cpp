@@ -1,0 +1,39 @@
+#include "wcmps/physics/pressure_evolution.hpp"
+
+#include "wcmps/kernel.hpp"
+#include "wcmps/operators.hpp"
+
+namespace wcmps {
+
+void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
+                    const PressureEvolutionSettings& s, double dt, const std::vector<double>& pOld) {
+  const auto count = static_cast<long>(list.count());
+  const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
+  const double divergenceScale = kDimensions / n0;
+  const double laplacianScale = 2.0 * kDimensions / (k.density.lambda * n0);
+  const double compressibility = s.rho0 * s.c0 * s.c0;
+  const double diffusivity = s.diffusion * 0.5 * re * s.c0;
+  const double gx = s.gravity.x(), gy = s.gravity.y();
+  withOption(k.solidWeight != 1.0, [&](auto weighted) {
+#pragma omp parallel for schedule(static)
+    for (long il = 0; il < count; ++il) {
+      const auto i = static_cast<std::size_t>(il);
+      if (!ps.isFluid(i)) continue;
+      const double ui = ps.u[i], vi = ps.v[i], pi = pOld[i];
+      double divergence = 0.0, laplacian = 0.0;
+      list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+        const Kind kj = ps.kind[j];
+        if (kj == Kind::Storage) return;
+        double w = kernelWeightInside(r2, inverseRe);
+        const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
+        if constexpr (weighted) w *= k.weightOf(kj);
+        const double du = solid ? -ui : ps.u[j] - ui, dv = solid ? -vi : ps.v[j] - vi;
+        divergence += (du * dx + dv * dy) * w / r2;
+        if (!solid) laplacian += (pOld[j] - pi - s.rho0 * (gx * dx + gy * dy)) * w;
+      });
+      ps.p[i] = pi + dt * (-compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian);
+    }
+  });
+}
+
+}  // namespace wcmps
