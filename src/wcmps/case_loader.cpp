@@ -70,6 +70,7 @@ void readMps(TableReader t, CaseConfig& c) {
                    : form == "symmetric"    ? PressureGradientForm::Symmetric
                    : form == "conservative" ? PressureGradientForm::Conservative
                                             : PressureGradientForm::Difference;
+  c.gradientCorrection = t.boolean("gradient_correction", false);
   const std::string tension = t.string("negative_pressure", "zero", {"zero", "keep", "interior"});
   c.tension = tension == "keep" ? Tension::Keep : tension == "interior" ? Tension::Interior : Tension::Zero;
   c.eos.clampNegative = c.tension == Tension::Zero;

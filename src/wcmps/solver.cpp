@@ -135,7 +135,8 @@ void Solver::numberDensityAndPressure(double dt) {
 std::optional<Instability> Solver::correct() {
   {
     PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Pressure)]);
-    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.gradientForm, config_.wallForceNormal, scratch_);
+    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.gradientForm, config_.wallForceNormal, scratch_,
+                         config_.gradientCorrection);
   }
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Correction)]);
   const auto count = static_cast<long>(grid_.activeCount());

@@ -2,6 +2,8 @@
 // "conservative"`): exact for a linear pressure on the full lattice like eq. (9), and,
 // unlike the symmetric MPS form, it conserves the energy of an inviscid particle block
 // (kinetic energy plus the potential whose derivative is the pressure of eq. (20)).
+// The corrective matrix (`gradient_correction`): the difference form exact for a linear
+// pressure on a jittered block to its edges.
 #include "wcmps/kernel.hpp"
 #include "wcmps/lattice_constants.hpp"
 #include "wcmps/operators.hpp"
@@ -104,4 +106,39 @@ TEST(ConservativeGradient, ConservesTheEnergyOfAnInviscidBlock) {
   EXPECT_LT(std::abs(halfStep), 0.35 * std::abs(conservative));
   EXPECT_GT(std::abs(symmetric), 0.05);
   EXPECT_GT(std::abs(symmetricHalf), 0.8 * std::abs(symmetric));
+}
+
+TEST(CorrectedGradient, LinearPressureIsExactOnAJitteredBlockToItsEdges) {
+  // The corrective matrix makes the difference form exact for a linear field on any
+  // arrangement: a jittered lattice, the block's cut kernel at every edge and corner (a
+  // free surface), and beside a wall (wall particles carry the same linear pressure).
+  for (const bool withWall : {false, true}) {
+    {
+      const auto form = PressureGradientForm::Difference;
+      test::Scene s = test::makeScene(12, 9, 0.2, withWall, 0.5 * kDl);
+      const double rho0 = 1000.0, gx = 3.0e4, gy = -9810.0;
+      for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = 2000.0 + gx * s.ps.x[i] + gy * s.ps.y[i];
+      pressureAcceleration(s.ps, s.list, s.k, rho0, form, false, s.scratch, true);
+      int checked = 0;
+      for (std::size_t i = 0; i < s.ps.size(); ++i) {
+        if (!s.ps.isFluid(i)) continue;
+        EXPECT_NEAR(s.scratch.px[i], -gx / rho0, 1e-9 * gx / rho0) << "particle " << i << " at " << s.ps.x[i] << ", " << s.ps.y[i];
+        EXPECT_NEAR(s.scratch.py[i], -gy / rho0, 1e-9 * std::abs(gy) / rho0) << "particle " << i;
+        ++checked;
+      }
+      EXPECT_EQ(checked, 12 * 9);
+    }
+  }
+}
+
+TEST(CorrectedGradient, PlainFormIsNotExactThere) {
+  // The same block without the correction: at the block's edges the cut kernel reads the
+  // gradient wrong by tens of per cent, which is what the correction removes.
+  test::Scene s = test::makeScene(12, 9, 0.2, false);
+  const double rho0 = 1000.0, gx = 3.0e4;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = 2000.0 + gx * s.ps.x[i];
+  pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Difference, false, s.scratch);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) worst = std::max(worst, std::abs(s.scratch.px[i] * rho0 / gx + 1.0));
+  EXPECT_GT(worst, 0.2);
 }

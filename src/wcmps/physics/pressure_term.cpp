@@ -9,6 +9,12 @@
 
 namespace wcmps {
 
+namespace {
+// det of the normalised moment matrix below which the correction is not applied: a
+// particle whose neighbours lie nearly on one line (a corner of a block still has about 0.25).
+constexpr double kMinCorrectionDeterminant = 0.05;
+}  // namespace
+
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                                 const EquationOfState& eos, double beta, double asymmetry) {
   const auto count = static_cast<long>(list.count());
@@ -52,12 +58,13 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
 }
 
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch) {
+                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch, bool corrected) {
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const bool conservativeForm = form == PressureGradientForm::Conservative;
   const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
 
+  withOption(corrected, [&](auto correct) {
   withOption(conservativeForm, [&](auto conservative) {
   withOption(k.solidWeight != 1.0, [&](auto weighted) {
     withOption(wallNormalOnly, [&](auto normalOnly) {
@@ -67,6 +74,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         if (!ps.isFluid(i)) continue;
         double pMin = ps.p[i];
         double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
+        double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
         list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
           if (ps.kind[j] == Kind::Dummy) return;
           double e;
@@ -91,16 +99,33 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
           s1y += pj * dy * e;
           s0x += dx * e;
           s0y += dy * e;
+          if constexpr (correct) {
+            mxx += e * dx * dx;
+            mxy += e * dx * dy;
+            myy += e * dy * dy;
+          }
           pMin = std::min(pMin, pj);
         });
         // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
         const double pRef = form == PressureGradientForm::Minimum      ? pMin
                             : form == PressureGradientForm::Difference ? ps.p[i]
                                                                        : -ps.p[i];
-        scratch.px[i] = scale * (s1x - pRef * s0x);
-        scratch.py[i] = scale * (s1y - pRef * s0y);
+        const double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
+        scratch.px[i] = scale * gx;
+        scratch.py[i] = scale * gy;
+        if constexpr (correct) {
+          // A = (d / norm) sum e r r^T is I on the full lattice; where it is far from
+          // invertible (a splash, a lone particle) the plain form stands.
+          const double a = -scale * rho0, axx = a * mxx, axy = a * mxy, ayy = a * myy;
+          const double det = axx * ayy - axy * axy;
+          if (det > kMinCorrectionDeterminant) {
+            scratch.px[i] = scale * (ayy * gx - axy * gy) / det;
+            scratch.py[i] = scale * (axx * gy - axy * gx) / det;
+          }
+        }
       }
     });
+  });
   });
   });
 }

@@ -41,8 +41,11 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
                                 const EquationOfState& eos, double beta, double asymmetry);
 
 // scratch.px/py = -(1/rho0) <grad p> for fluid particles; wallNormalOnly: the wall
-// particles' terms along their normal only (above).
+// particles' terms along their normal only (above); corrected: the sum multiplied by the
+// corrective matrix L_i = [(d/norm) sum_j e_ij r_ij r_ij^T]^-1 (Randles & Libersky 1996;
+// Khayyer & Gotoh's corrected MPS), with which the Difference form is exact for a linear
+// pressure on any particle arrangement, a cut kernel at the free surface included.
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch);
+                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch, bool corrected = false);
 
 }  // namespace wcmps
