@@ -44,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import console_log, fmt, json_sha256, read_json, results_root, write_json, write_text
+from .common import console_log, fmt, json_sha256, parse_sets, read_json, results_root, write_json, write_text
 from .comparison import compare, hydraulics
 from . import executors
 from .runner import Context, RunSpec, run_many
@@ -268,6 +268,16 @@ def pressure_at(frame, y0, dl, lo, hi):
     return float(a)
 
 
+def weight_above(frame, y0, dl, lo, hi, rho=RHO, g=G):
+    """Weight per unit area of the water above height y0 on the interior columns [lo, hi]:
+    ρ g Δl² per fluid particle (its mass, whatever its compression), a particle's cell
+    [y - Δl/2, y + Δl/2] counted by the part of it above y0. Still water's exact pressure
+    at y0, wherever one draws the free surface of a particle set."""
+    fl = (frame["kind"] == 0) & (frame["x"] >= lo) & (frame["x"] < hi)
+    above = np.clip((frame["y"][fl] + 0.5 * dl - y0) / dl, 0.0, 1.0)
+    return float(rho * g * dl * dl * above.sum() / (hi - lo))
+
+
 def hydrostatic_metrics(frames, dl, bed_y, lo, hi, fractions=HYDRO_FRACTIONS, rho=RHO, g=G):
     """Pressure against ρg(S - y) at the given fractions of the depth below the surface.
     S = time mean of free_surface() over the frames (interior columns [lo, hi]), H = S - bed.
@@ -284,8 +294,10 @@ def hydrostatic_metrics(frames, dl, bed_y, lo, hi, fractions=HYDRO_FRACTIONS, rh
         ps = np.array([pressure_at(fr, y0, dl, lo, hi) for _, fr in frames])
         exact = rho * g * f * depth
         pm = float(np.nanmean(ps))
+        weight = float(np.nanmean([weight_above(fr, y0, dl, lo, hi, rho, g) for _, fr in frames]))
         out["levels"][f"{f:g}"] = {
-            "y_m": y0, "p_mean_pa": pm, "p_exact_pa": exact,
+            "y_m": y0, "p_mean_pa": pm, "p_exact_pa": exact, "p_weight_pa": weight,
+            "error_pct_weight": 100.0 * (pm - weight) / weight,
             "error_pct_local": 100.0 * (pm - exact) / exact,
             "error_pct_rhogH": 100.0 * (pm - exact) / (rho * g * depth),
             "std_pct_rhogH": 100.0 * float(np.nanstd(ps)) / (rho * g * depth)}
@@ -660,9 +672,14 @@ def render(entries, meta):
               "Pressure at y: weighted least-squares line through the fluid particles within 2 Δl "
               "(triangular weights, which cancel an odd–even row oscillation of the pressure). "
               "Error in % of the local ρg(S − y) and of ρgH; std: of the frame values over "
-              "time, % of ρgH. Probes: the case's kernel-interpolated probes at x = 0.5 m, fixed y.", "",
+              "time, % of ρgH. Against weight: the same time-mean pressure against the weight of "
+              "the water above y on those columns (ρ g Δl² per particle, the cell straddling y "
+              "counted by its part above), still water's exact pressure whichever height one "
+              "takes for a particle set's surface. Probes: the case's kernel-interpolated "
+              "probes at x = 0.5 m, fixed y.", "",
               *_head(["Δl [m]", "S [m]", "err 1/4 [% local]", "err 1/2", "err 3/4", "err 1/4 [% ρgH]",
                      "err 1/2", "err 3/4", "std 1/4 [% ρgH]", "std 1/2", "std 3/4",
+                     "against weight [% local] 1/4 / 1/2 / 3/4",
                      "probes err [% local] q / h / tq", "CPU [s]", "note"])]
         for e in hy:
             m = e.get("metrics") or {}
@@ -672,6 +689,7 @@ def render(entries, meta):
                 for f in ("0.25", "0.5", "0.75"):
                     v = lv.get(f, {}).get(k)
                     cells.append(_pct(v) if k != "std_pct_rhogH" else _f(v, 2))
+            cells.append(" / ".join(_pct(lv.get(f, {}).get("error_pct_weight")) for f in ("0.25", "0.5", "0.75")))
             prb = m.get("probes", {})
             cells.append(" / ".join(_pct(prb[p]["error_pct_local"]) for p in prb))
             cells += [_f(e.get("cpu_s")), status_of(e)]
@@ -681,6 +699,9 @@ def render(entries, meta):
                     note="time-mean p vs rho g (S - y), % of local rho g (S - y)")
                 put(e, f"hydrostatic.p_error_rhogH@{f}", d["error_pct_rhogH"], unit="%")
                 put(e, f"hydrostatic.p_std_rhogH@{f}", d["std_pct_rhogH"], unit="%")
+                if "error_pct_weight" in d:
+                    put(e, f"hydrostatic.p_error_weight@{f}", d["error_pct_weight"], unit="%",
+                        note="time-mean p vs the weight of the water above, % of it")
             if m:
                 put(e, "hydrostatic.surface", m.get("surface_m"), unit="m")
         L.append("")
@@ -817,16 +838,6 @@ def write_csv(path, rows):
         w.writerow({k: ("" if r.get(k) is None or (isinstance(r.get(k), float) and not math.isfinite(r[k]))
                         else r[k]) for k in cols})
     write_text(path, buf.getvalue())
-
-
-def parse_sets(items):
-    out = {}
-    for s in items or []:
-        if "=" not in s:
-            raise ValueError(f"--set takes key=value, not {s!r}")
-        k, v = s.split("=", 1)
-        out[k.strip()] = v.strip()
-    return out
 
 
 def main(argv=None):

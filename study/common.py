@@ -173,3 +173,14 @@ def console_log(tool):
             print(f"[{tool} {time.strftime('%H:%M:%S')}] {msg}", flush=True)
 
     return log
+
+
+def parse_sets(items):
+    """{key: value} of `--set key=value` options (wcmps --set; the value TOML)."""
+    out = {}
+    for s in items or []:
+        if "=" not in s:
+            raise ValueError(f"--set takes key=value, not {s!r}")
+        k, v = s.split("=", 1)
+        out[k.strip()] = v.strip()
+    return out

@@ -29,7 +29,7 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
-from .common import console_log, fmt, have_openfoam, read_json, results_root, write_json, write_text
+from .common import console_log, fmt, have_openfoam, json_sha256, parse_sets, read_json, results_root, write_json, write_text
 from .comparison import compare, curve_values
 from . import executors
 from .runner import Context, RunSpec, run_many
@@ -142,11 +142,15 @@ def _num(v):
     return f"{v:g}" if isinstance(v, (int, float)) else str(v)
 
 
-def spec_for(scene, method, params, dflt, end_time, threads, timeout_s):
+def spec_for(scene, method, params, dflt, end_time, threads, timeout_s, mps_sets=None):
     """RunSpec of one point; parameters at their defaults are left out, so that the
-    default point of every sweep is the same run (and the study's run of that level)."""
+    default point of every sweep is the same run (and the study's run of that level).
+    mps_sets: case overrides on every MPS run (--set), named in the run folder by their
+    hash (mps_<level>_..._s<hash>, as scripts/accuracy names its variants' runs)."""
     level = params.get("level", dflt["level"])
     sets, tags, case_text = {}, [], None
+    if method == "mps" and mps_sets:
+        sets.update(mps_sets)
     table = MPS_PARAMS if method == "mps" else VOF_PARAMS
     for k in sorted(params):
         v = params[k]
@@ -173,6 +177,8 @@ def spec_for(scene, method, params, dflt, end_time, threads, timeout_s):
             sets.setdefault("writeInterval", repr(iv))
     sp = RunSpec(scene, method, level, sets=sets, case_text=case_text,
                  end_time=end_time, threads=threads, timeout_s=timeout_s)
+    if method == "mps" and mps_sets:
+        tags.append("s" + json_sha256(sorted(mps_sets.items()))[:8])
     sp.name = "_".join([method, level] + tags) + sp.name_suffix()
     return sp
 
@@ -269,20 +275,29 @@ def short_reason(cls, reason):
 
 # --- running a map ----------------------------------------------------------------------
 
+def map_folder(sets, variant=None):
+    """stability/ for the default scheme; stability_<variant>/ (or stability_set-<hash>/)
+    for a map with --set, so that a variant's map never overwrites the default's."""
+    if not sets:
+        return "stability"
+    return "stability_" + (variant or "set-" + json_sha256(sorted(sets.items()))[:8])
+
+
 def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None,
-                  only=None, timeout_s=900.0, log=print, ctx=None, dry_run=False, executor=None):
+                  only=None, timeout_s=900.0, log=print, ctx=None, dry_run=False, executor=None,
+                  mps_sets=None, variant=None):
     results = Path(results or results_root()) / scene.name
-    out = results / "stability"
+    out = results / map_folder(mps_sets, variant)
     ctx = ctx or Context().snapshot(results.parent / ".bin")
     dflt = defaults(scene)
     sweeps = [s for s in sweeps_for(scene, methods) if not only or s.name in only]
     specs, points = {}, []
     for sw in sweeps:
         for p in sw.points():
-            sp = spec_for(scene, sw.method, p, dflt[sw.method], end_time, threads, timeout_s)
+            sp = spec_for(scene, sw.method, p, dflt[sw.method], end_time, threads, timeout_s, mps_sets)
             specs.setdefault(sp.name, sp)
             bp = spec_for(scene, sw.method, baseline_params(p, dflt[sw.method]), dflt[sw.method],
-                          end_time, threads, timeout_s)
+                          end_time, threads, timeout_s, mps_sets)
             specs.setdefault(bp.name, bp)
             points.append((sw, p, sp.name, bp.name))
     if dry_run:
@@ -330,7 +345,7 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
                      "reused": (rec or {}).get("reused")})
     meta = {"scene": scene.name, "methods": list(methods), "end_time": end_time,
             "threads": threads, "jobs": jobs, "executor": executor.name if executor else "local",
-            "timeout_s": timeout_s, "defaults": dflt,
+            "timeout_s": timeout_s, "defaults": dflt, "mps_sets": dict(mps_sets or {}),
             "thresholds": THRESHOLDS, "runs_wall_s": t_runs, "total_wall_s": time.time() - t0,
             "cost_serial_s": sum((r or {}).get("wall_s") or 0 for r in recs),
             "cost_cpu_s": sum((r or {}).get("cpu_s") or 0 for r in recs),
@@ -511,9 +526,17 @@ def main(argv=None):
     ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit per run [s] (default 900)")
     ap.add_argument("--results", help="results folder (default results/)")
     ap.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="case override for every MPS run (wcmps --set; TOML value); the map "
+                    "goes to results/<scene>/stability_<variant>/")
+    ap.add_argument("--variant", help="name of a --set map's folder (default set-<hash>)")
     executors.add_arguments(ap)
     a = ap.parse_args(argv)
     executor = executors.from_args(a, ap)
+    try:
+        mps_sets = parse_sets(a.set)
+    except ValueError as e:
+        ap.error(str(e))
     scene = load_scene(a.scene)
     methods = [m for m in a.methods.split(",") if m]
     if "vof" in methods and not (scene.has_foam() and have_openfoam()):
@@ -523,13 +546,14 @@ def main(argv=None):
     log = console_log("stability")
     res, code = executors.run_guarded(
         "stability", lambda: run_stability(scene, methods, a.jobs or 1, a.end_time, a.np, a.results, only,
-                                           a.timeout, log, dry_run=a.dry_run, executor=executor))
+                                           a.timeout, log, dry_run=a.dry_run, executor=executor,
+                                           mps_sets=mps_sets, variant=a.variant))
     if code is not None:
         return code
     if res is None:
         return 0
     rows, meta = res
-    out = Path(a.results or results_root()) / scene.name / "stability"
+    out = Path(a.results or results_root()) / scene.name / map_folder(mps_sets, a.variant)
     counts = {c: sum(1 for r in rows if r["class"] == c) for c in CLASSES}
     log(f"{meta['runs']} runs, {meta['total_wall_s']:.0f} s ({meta['cost_serial_s']:.0f} s of runs); "
         + ", ".join(f"{v} {k}" for k, v in counts.items()) + f"; map: {out / 'stability.md'}")

@@ -64,6 +64,24 @@ class Hydrostatic(unittest.TestCase):
             self.assertAlmostEqual(m["levels"][f]["std_pct_rhogH"], 0.0, places=9)
         self.assertAlmostEqual(m["levels"]["0.25"]["y_m"], 0.375)
 
+    def test_weight_above_is_rho_g_depth_on_the_lattice(self):
+        # each particle a dl x dl cell: the weight above y is rho g (S - y) at any y,
+        # a row's centre or between rows, and the exact field has no error against it
+        fr = self.tank(0.0)
+        for y0 in (0.375, 0.25, 0.1234):
+            self.assertAlmostEqual(acc.weight_above(fr, y0, self.dl, 0.2, 0.8), RHO * G * (0.5 - y0), places=6)
+        m = acc.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
+        for f in ("0.25", "0.5", "0.75"):
+            self.assertAlmostEqual(m["levels"][f]["error_pct_weight"], 0.0, places=6)
+
+    def test_weight_does_not_see_a_squeezed_top_row(self):
+        # the top row 0.2 dl lower: S (top + dl/2) drops by 0.2 dl, the weight above does not
+        fr = self.tank(0.0)
+        top = fr["y"] > fr["y"].max() - 1e-9
+        fr["y"][top] -= 0.2 * self.dl
+        self.assertAlmostEqual(acc.free_surface(fr, self.dl, 0.2, 0.8), 0.5 - 0.2 * self.dl, places=9)
+        self.assertAlmostEqual(acc.weight_above(fr, 0.25, self.dl, 0.2, 0.8), RHO * G * 0.25, places=6)
+
     def test_bias_and_std(self):
         # frame biases 100 and 300 Pa: mean error 200 Pa, std 100 Pa
         frames = [(1.5, self.tank(100.0)), (1.6, self.tank(300.0))]

@@ -15,7 +15,7 @@ from study.comparison import flatten, lines_copy, referenced_files
 from study.runner import (RUN_JSON, _foam_generated, apply_foam_sets, cached, copy_foam_case,
                           measure, parse_interfoam_log)
 from study.scenes import LEVELS, discharge_coefficient, load_scene
-from study.stability import (classify, defaults, fixed_inlet_case, same_flow_rule,
+from study.stability import (classify, defaults, fixed_inlet_case, map_folder, same_flow_rule,
                              short_reason, spec_for)
 
 
@@ -199,6 +199,21 @@ class Classification(unittest.TestCase):
         self.assertEqual(c.sets, {"time.courant": "0.5", "eos.ratio": "3.0"})
         v = spec_for(self.scene, "vof", {"maxCo": 2, "nAlpha": 4, "level": "coarse"}, d["vof"], None, 1, None)
         self.assertEqual(v.sets, {"maxCo": "2.0", "nAlphaSubCycles": "4"})
+
+    def test_set_overrides_name_the_mps_runs_and_the_map(self):
+        # --set: on every MPS run (own folders, hashed as the accuracy battery's), never on VOF
+        d = defaults(self.scene)
+        sets = {"mps.pressure_gradient": '"conservative"'}
+        a = spec_for(self.scene, "mps", {"C": 0.5, "level": "coarse"}, d["mps"], None, 1, None, sets)
+        self.assertEqual(a.sets, {"mps.pressure_gradient": '"conservative"', "time.courant": "0.5"})
+        self.assertRegex(a.name, r"^mps_coarse_C0\.5_s[0-9a-f]{8}$")
+        base = spec_for(self.scene, "mps", {"level": "coarse"}, d["mps"], None, 1, None, sets)
+        self.assertNotEqual(base.name, "mps_coarse")
+        v = spec_for(self.scene, "vof", {"maxCo": 2, "level": "coarse"}, d["vof"], None, 1, None, sets)
+        self.assertEqual(v.sets, {"maxCo": "2.0"})
+        self.assertEqual(map_folder({}), "stability")
+        self.assertEqual(map_folder(sets, "cons"), "stability_cons")
+        self.assertRegex(map_folder(sets), r"^stability_set-[0-9a-f]{8}$")
 
     def test_fixed_inlet_case(self):
         text = fixed_inlet_case(self.scene)
