@@ -147,7 +147,7 @@ struct CaseConfig {
   double beta = 0.97;
   // Symmetric by default: in the still tank the Minimum form keeps injecting
   // energy and the plain Difference form blows up (mpsCases/README.md, measured).
-  PressureGradientForm gradientForm = PressureGradientForm::Symmetric;
+  PressureGradientForm gradientForm = PressureGradientForm::Conservative;
   bool gradientCorrection = false;  // physics/pressure_term.hpp: the corrective matrix
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e
   Scheme scheme = Scheme::Default;

@@ -65,7 +65,12 @@ void readMps(TableReader t, CaseConfig& c) {
   c.wallPressure = t.string("wall_pressure", "eos", {"eos", "extrapolated"}) == "extrapolated"
                        ? WallPressure::Extrapolated
                        : WallPressure::Eos;
-  const std::string form = t.string("pressure_gradient", "symmetric", {"symmetric", "min", "difference", "conservative"});
+  // "conservative" in the default preset: on the accuracy battery it raises C on every ogee
+  // by 0.1-0.2, brings both curved beds within 2 % at the case files' spacing and the still
+  // tank's pressure within 0.4 % of the weight of the water above (the symmetric form: 1.2-2.2 %
+  // below it; README, "The WC-MPS scheme"). The paper's scheme keeps the symmetric form.
+  const std::string form = t.string("pressure_gradient", paper ? "symmetric" : "conservative",
+                                    {"symmetric", "min", "difference", "conservative"});
   c.gradientForm = form == "min"            ? PressureGradientForm::Minimum
                    : form == "symmetric"    ? PressureGradientForm::Symmetric
                    : form == "conservative" ? PressureGradientForm::Conservative

@@ -91,8 +91,11 @@ class MpsRuns(TempDir, unittest.TestCase):
         self.assertFalse((d / "started.json").exists())
 
     def test_unstable_run(self):
-        # C = 2 breaks the Courant bound of eq. (21): a particle moves more than Δl/2
-        spec = self.spec(sets={"time.courant": "2.0"}, end_time=0.05, name="bad")
+        # C = 2 breaks the Courant bound of eq. (21), and the plain difference form of (9)
+        # clumps the particles (tensile instability): a particle moves more than Δl/2 within
+        # 12 steps. (The default conservative form alone runs C = 2 to 0.05 s.)
+        spec = self.spec(sets={"time.courant": "2.0", "mps.pressure_gradient": '"difference"'},
+                         end_time=0.05, name="bad")
         rec = execute(spec, self.tmp / "runs" / "bad", self.ctx)
         self.assertEqual(rec["status"], "unstable")
         self.assertEqual(rec["rc"], 3)

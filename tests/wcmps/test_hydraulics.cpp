@@ -10,9 +10,11 @@
 // the test tells the two apart; on the curved bed the two differ by less than the
 // run-to-run noise at 40 mm (below), so only the default is bounded. Measured on this
 // machine (one thread):
-//   ogee45 coarse: C = 1.87-1.90 default (runs differing only in the start), 1.676 paper
-//   (WES about 2.27 at this H_e/H_d);
-//   curved bed coarse: upstream depth 0.4728 m default, 0.4832 m paper (0.447 measured).
+//   ogee45 coarse: C = 2.046 default (the conservative gradient; 1.87-1.90 with the
+//   symmetric form, runs differing only in the start), 1.676 paper (WES about 2.27 at this
+//   H_e/H_d);
+//   curved bed coarse: upstream depth 0.4523 m default (0.4728 m with the symmetric form),
+//   0.4832 m paper (0.447 measured).
 #include "test_support.hpp"
 #include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/io/probe_writer.hpp"
@@ -63,10 +65,10 @@ TEST(Hydraulics, Ogee45CoarseDischargeCoefficient) {
   const double cPaper =
       dischargeCoefficient(meanSurface("ogee45_H100", {"particles.spacing=0.01", "mps.scheme=\"paper\""}, gauge, 2.0), q, weirHeight);
   std::printf("[ ogee45 coarse ] C = %.3f default, %.3f paper\n", cDefault, cPaper);
-  // Bound: 1.80, between the measured values (default 1.871 / 1.887 / 1.898 with and
-  // without the inlet's start ramp and the corner guard of the squeeze; paper 1.676),
-  // 0.07 or more of margin to the default's.
-  EXPECT_GT(cDefault, 1.80);
+  // Bounds: the default above 1.95 (measured 2.046, a margin of 0.1, about the run-to-run
+  // noise at this spacing; the symmetric form's 1.87-1.90 fails it), the paper's scheme
+  // below 1.80 (1.676).
+  EXPECT_GT(cDefault, 1.95);
   EXPECT_LT(cPaper, 1.80) << "the paper's layout no longer loses the half spacing of head: redo this bound";
 }
 
@@ -76,10 +78,11 @@ TEST(Hydraulics, CurvedBedCoarseUpstreamDepth) {
   const double gauge = -1.5, bed = c.bed->bedHeight(gauge), target = 0.447;
   const double dDefault = meanSurface("curvedBed_q1115", {"particles.spacing=0.04"}, gauge, 7.0) - bed;
   std::printf("[ curved bed coarse ] upstream depth %.4f m (paper's measurement %.3f m)\n", dDefault, target);
-  // Measured (default): 0.4646 m (+3.9 %) without the inlet's start ramp and 0.4728 m
+  // Measured with the symmetric form: 0.4646 m (+3.9 %) without the inlet's start ramp and 0.4728 m
   // (+5.8 %) with it, so the 3 s time mean at this resolution moves by about 8 mm with
   // the start alone (the 2 m pool sloshes); the paper's layout gave 0.4832 m (+8.1 %),
   // too close to that noise to be told apart here, so it is not run.
-  // Bound: 7.5 % (critical-flow theory 0.459 m is +2.7 %).
-  EXPECT_LT(std::abs(dDefault / target - 1.0), 0.075);
+  // Bound: 4 % (critical-flow theory 0.459 m is +2.7 %); measured +1.2 % with the default
+  // (the conservative gradient), +5.8 % with the symmetric form.
+  EXPECT_LT(std::abs(dDefault / target - 1.0), 0.04);
 }

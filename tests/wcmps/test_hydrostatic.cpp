@@ -1,6 +1,19 @@
 // The still tank (mpsCases/hydrostatic.toml) against rho g h: after settling, the
-// time-mean pressure at 1/4, 1/2 and 3/4 depth within 3 %; no particle leaves the
-// tank; the particle count is unchanged.
+// time-mean pressure at 1/4, 1/2 and 3/4 depth within 2 % of the weight of the water
+// above; no particle leaves the tank; the particle count is unchanged.
+//
+// The weight above a line (g times the fluid particles' mass per unit width over it, a
+// particle's cell [y - dl/2, y + dl/2] counted by its part above the line) is still
+// water's exact pressure, whatever height one takes for the surface of a particle set.
+// rho g (S - y) with S = top row + dl/2 is printed beside it but not asserted: the top row
+// packs to about 0.8 dl over the row below, so S lies about 0.2 dl under the surface the
+// water's volume gives. The pressure on a line is a row-cancelling least-squares fit (as
+// the accuracy battery's); the kernel-interpolated line is printed too (it reads 3.7-3.9 %
+// low at 3/4 depth, six rows over the floor, where the rows alternate). Measured, 2-3 s:
+//   conservative gradient (default): fit +0.10 / -0.52 / +0.12 % of the weight above
+//     (+4.2 / +2.2 / +2.2 % of rho g (S - y));
+//   symmetric form (the paper's): -1.85 / -1.95 / -1.38 % of the weight
+//     (+1.3 / +0.0 / +0.4 % of rho g (S - y): a low S and a low pressure cancel).
 //
 // The mean is taken over time and along a horizontal line at each probe's depth
 // through the interior (7 points, x = 0.2 ... 0.8 m, at least 10 dl from the side
@@ -52,6 +65,30 @@ TEST(Hydrostatic, SettlesToRhoGH) {
     return sum / counted + 0.5 * c.spacing;
   };
   double surfaceSum = 0.0;
+  // Weight per unit area of the fluid above height y on the interior columns.
+  auto weightAbove = [&](const Particles& ps, double y) {
+    double cells = 0.0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.isFluid(i) && ps.x[i] >= 0.2 && ps.x[i] < 0.8)
+        cells += std::clamp((ps.y[i] + 0.5 * c.spacing - y) / c.spacing, 0.0, 1.0);
+    return c.density * 9.81 * c.spacing * c.spacing * cells / 0.6;
+  };
+  std::vector<double> weightSum(c.probes.size(), 0.0);
+  // Pressure at height y on the interior columns: the weighted least-squares line
+  // p = a + b (y_i - y) through the fluid particles within 2 dl, weights 1 - |y_i - y| / 2dl,
+  // whose a does not see an odd-even row oscillation (rows at y and y +- dl weigh 1, 1/2,
+  // 1/2); the kernel-interpolated line below does, by up to 3 % six rows over the floor.
+  auto rowFit = [&](const Particles& ps, double y) {
+    double sw = 0.0, swd = 0.0, swdd = 0.0, swp = 0.0, swdp = 0.0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const double d = ps.y[i] - y;
+      if (!ps.isFluid(i) || ps.x[i] < 0.2 || ps.x[i] >= 0.8 || std::abs(d) >= 2.0 * c.spacing) continue;
+      const double w = 1.0 - std::abs(d) / (2.0 * c.spacing);
+      sw += w, swd += w * d, swdd += w * d * d, swp += w * ps.p[i], swdp += w * d * ps.p[i];
+    }
+    return (swdd * swp - swd * swdp) / (sw * swdd - swd * swd);
+  };
+  std::vector<double> fitSum(c.probes.size(), 0.0);
 
   Solver solver(c, std::move(initial));
   const double settle = 2.0, sampleEvery = 0.005;
@@ -74,6 +111,10 @@ TEST(Hydrostatic, SettlesToRhoGH) {
           sum[k] += interpolateAt(solver.particles(), solver.grid(), point, solver.constants().reDensity).p / kLinePoints;
         }
       surfaceSum += surfaceOf(solver.particles());
+      for (std::size_t k = 0; k < c.probes.size(); ++k) {
+        weightSum[k] += weightAbove(solver.particles(), c.probes[k].position.y());
+        fitSum[k] += rowFit(solver.particles(), c.probes[k].position.y());
+      }
       ++samples;
       (solver.time() < 0.5 * (settle + c.endTime) ? energyEarly : energyLate) += kineticEnergy(solver.particles());
       nextSample += sampleEvery;
@@ -84,11 +125,15 @@ TEST(Hydrostatic, SettlesToRhoGH) {
   std::printf("[ surface ] %.4f m (time mean of the interior columns' top + dl/2)\n", surface);
   std::vector<double> means(c.probes.size());
   for (std::size_t k = 0; k < c.probes.size(); ++k) {
-    const double expected = c.density * 9.81 * (surface - c.probes[k].position.y());
-    const double mean = sum[k] / samples;
+    const double belowSurface = c.density * 9.81 * (surface - c.probes[k].position.y());
+    const double weight = weightSum[k] / samples;
+    const double mean = sum[k] / samples, fit = fitSum[k] / samples;
     means[k] = mean;
-    std::printf("[ %s ] line mean %.1f Pa, rho g h %.1f Pa\n", c.probes[k].name.c_str(), mean, expected);
-    EXPECT_NEAR(mean / expected, 1.0, 0.03) << c.probes[k].name << ": mean " << mean << " Pa, rho g h " << expected << " Pa";
+    std::printf("[ %s ] row fit %.1f Pa, kernel line %.1f Pa; weight above %.1f Pa (fit %+.2f %%, line %+.2f %%); "
+                "rho g (S - y) %.1f Pa (fit %+.2f %%)\n",
+                c.probes[k].name.c_str(), fit, mean, weight, 100.0 * (fit / weight - 1.0), 100.0 * (mean / weight - 1.0),
+                belowSurface, 100.0 * (fit / belowSurface - 1.0));
+    EXPECT_NEAR(fit / weight, 1.0, 0.02) << c.probes[k].name << ": row fit " << fit << " Pa, weight above " << weight << " Pa";
   }
   // The hydrostatic gradient between the shallowest and the deepest line, reported
   // (it does not depend on where the surface is taken to be). Measured 1.023-1.027
