@@ -145,8 +145,9 @@ struct CaseConfig {
   double reDensity = 2.1;    // in spacings: number density, gradient, divergence
   double reLaplacian = 3.1;  // in spacings: Laplacian
   double beta = 0.97;
-  // Symmetric by default: in the still tank the Minimum form keeps injecting
-  // energy and the plain Difference form blows up (mpsCases/README.md, measured).
+  // Conservative by default (symmetric in the paper's preset; case_loader.cpp says why): in
+  // the still tank the Minimum form keeps injecting energy and the plain Difference form
+  // blows up (mpsCases/README.md, measured).
   PressureGradientForm gradientForm = PressureGradientForm::Conservative;
   bool gradientCorrection = false;  // physics/pressure_term.hpp: the corrective matrix
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e

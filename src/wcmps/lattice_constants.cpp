@@ -13,10 +13,9 @@ LatticeConstants latticeConstants(double spacing, double re) {
     for (int b = -reach; b <= reach; ++b) {
       if (a == 0 && b == 0) continue;
       const double r2 = spacing * spacing * (a * a + b * b);
-      const double w = kernelWeight(std::sqrt(r2), re);
+      const double r = std::sqrt(r2), w = kernelWeight(r, re);
       sumW += w;
       sumR2W += r2 * w;
-      const double r = std::sqrt(r2);
       if (r < re) sumSlope += kernelSlopeInside(r, 1.0 / re) * r;
     }
   }

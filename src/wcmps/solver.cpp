@@ -116,15 +116,12 @@ void Solver::numberDensityAndPressure(double dt) {
   // n and the surface flags by eqs. (5) and (22) in both models (output, shifting).
   maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta, config_.surfaceAsymmetry);
   if (continuity) {
-    const PressureEvolutionSettings settings{config_.density, config_.eos.c0, config_.densityDiffusion, config_.gravity};
+    const PressureEvolutionSettings settings{config_.eos, config_.densityDiffusion, config_.gravity};
     // Buffer particles keep their prescribed pressure; fluid particles advance theirs
     // (at t = 0, dt = 0: the initial pressure stands).
     for (std::size_t i = 0; i < particles_.size(); ++i)
       if (particles_.kind[i] == Kind::InflowBuffer) particles_.p[i] = scratch_.pOld[i];
     evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld);
-    if (config_.eos.clampNegative || config_.eos.tensionFloor > 0.0)
-      for (std::size_t i = 0; i < particles_.size(); ++i)
-        if (particles_.isFluid(i)) particles_.p[i] = config_.eos.limitTension(particles_.p[i]);
   }
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
   if (config_.wallPressure == WallPressure::Extrapolated)

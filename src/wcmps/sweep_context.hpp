@@ -46,7 +46,7 @@ struct Scratch {
     return total;
   }
   void resize(std::size_t n) {
-    for (auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld}) a->resize(n);
+    for (auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV}) a->resize(n);  // pOld: by assignment, when used
   }
 };
 

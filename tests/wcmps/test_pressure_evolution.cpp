@@ -15,15 +15,22 @@ bool interior(const Particles& ps, std::size_t i, int n, int m) {
   const double x = ps.x[i] / kDl, y = ps.y[i] / kDl;
   return ps.isFluid(i) && x >= 3 && x <= n - 4 && y >= 3 && y <= m - 4;
 }
+
+// rho0 = 1000 kg/m^3, c0 = 20 m/s, tension kept, delta = 0.1.
+PressureEvolutionSettings settings() {
+  PressureEvolutionSettings s;
+  s.eos.c0 = 20.0;
+  s.eos.clampNegative = false;
+  return s;
+}
 }  // namespace
 
 TEST(PressureEvolution, UniformCompressionRaisesThePressureByRhoC2DivUDt) {
   test::Scene s = test::makeScene(16, 12, 0.0, false);
   const double a = 0.5, dt = 1e-4;  // u = -a (x, y): div u = -2a
   for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.u[i] = -a * s.ps.x[i], s.ps.v[i] = -a * s.ps.y[i];
-  const PressureEvolutionSettings settings{1000.0, 20.0, 0.1, Vec2(0.0, -9.81)};
   const std::vector<double> pOld(s.ps.size(), 0.0);
-  evolvePressure(s.ps, s.list, s.k, settings, dt, pOld);
+  evolvePressure(s.ps, s.list, s.k, settings(), dt, pOld);
   int checked = 0;
   for (std::size_t i = 0; i < s.ps.size(); ++i) {
     if (!interior(s.ps, i, 16, 12)) continue;
@@ -38,8 +45,10 @@ TEST(PressureEvolution, StillWaterKeepsItsHydrostaticPressure) {
   const double surface = 12 * kDl;
   std::vector<double> pOld(s.ps.size());
   for (std::size_t i = 0; i < s.ps.size(); ++i) pOld[i] = 1000.0 * 9.81 * (surface - s.ps.y[i]);
-  const PressureEvolutionSettings settings{1000.0, 20.0, 0.1, Vec2(0.0, -9.81)};
-  evolvePressure(s.ps, s.list, s.k, settings, 1e-3, pOld);
-  for (std::size_t i = 0; i < s.ps.size(); ++i)
-    if (s.ps.isFluid(i)) EXPECT_NEAR(s.ps.p[i], pOld[i], 1e-9 * pOld[i]) << "particle " << i;
+  evolvePressure(s.ps, s.list, s.k, settings(), 1e-3, pOld);
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    if (s.ps.isFluid(i)) {
+      EXPECT_NEAR(s.ps.p[i], pOld[i], 1e-9 * pOld[i]) << "particle " << i;
+    }
+  }
 }

@@ -11,8 +11,9 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double divergenceScale = kDimensions / n0;
   const double laplacianScale = 2.0 * kDimensions / (k.density.lambda * n0);
-  const double compressibility = s.rho0 * s.c0 * s.c0;
-  const double diffusivity = s.diffusion * 0.5 * re * s.c0;
+  const double rho0 = s.eos.rho0, c0 = s.eos.c0;
+  const double compressibility = rho0 * c0 * c0;
+  const double diffusivity = s.diffusion * 0.5 * re * c0;
   const double gx = s.gravity.x(), gy = s.gravity.y();
   withOption(k.solidWeight != 1.0, [&](auto weighted) {
 #pragma omp parallel for schedule(static)
@@ -29,9 +30,10 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         if constexpr (weighted) w *= k.weightOf(kj);
         const double du = solid ? -ui : ps.u[j] - ui, dv = solid ? -vi : ps.v[j] - vi;
         divergence += (du * dx + dv * dy) * w / r2;
-        if (!solid) laplacian += (pOld[j] - pi - s.rho0 * (gx * dx + gy * dy)) * w;
+        if (!solid) laplacian += (pOld[j] - pi - rho0 * (gx * dx + gy * dy)) * w;
       });
-      ps.p[i] = pi + dt * (-compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian);
+      ps.p[i] = s.eos.limitTension(
+          pi + dt * (-compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian));
     }
   });
 }

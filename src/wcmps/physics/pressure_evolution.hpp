@@ -18,6 +18,7 @@
 
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/particles.hpp"
+#include "wcmps/physics/eos.hpp"
 #include "wcmps/sweep_context.hpp"
 
 #include <vector>
@@ -25,14 +26,14 @@
 namespace wcmps {
 
 struct PressureEvolutionSettings {
-  double rho0 = 1000.0;  // kg/m^3
-  double c0 = 10.0;      // m/s
+  EquationOfState eos;     // rho0, c0 and the tension rule (clipped, floored or kept)
   double diffusion = 0.1;  // delta
   Vec2 gravity = Vec2(0.0, -9.81);
 };
 
 // p of each fluid particle from pOld (the pressures at the start of the step) advanced
-// over dt with the velocities and positions now held. Other particles are left alone.
+// over dt with the velocities and positions now held, then the EOS's tension rule
+// applied. Other particles are left alone.
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                     const PressureEvolutionSettings& settings, double dt, const std::vector<double>& pOld);
 
