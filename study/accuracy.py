@@ -44,7 +44,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import console_log, fmt, json_sha256, parse_sets, read_json, results_root, write_json, write_text
+from .common import (console_log, fmt, json_sha256, parse_sets, read_json, results_root, sets_tag,
+                     write_json, write_text)
 from .comparison import compare, hydraulics
 from . import executors
 from .runner import Context, RunSpec, run_many
@@ -437,7 +438,7 @@ def run_name(level, sets):
     mps_<level>_s<hash of the overrides>: different variants never share a folder."""
     name = f"mps_{level}"
     if sets:
-        name += "_s" + json_sha256(sorted(sets.items()))[:8]
+        name += "_" + sets_tag(sets)
     return name
 
 

@@ -10,6 +10,10 @@
    from the runs.csv of the studies that exist (scripts/study <scene>).
 
 The runs it needs beyond the studies are made (or reused) under results/<scene>/runs/.
+With --set KEY=VALUE (e.g. --set 'mps.scheme="paper"' --variant paper) every MPS run takes
+the overrides (run folders mps_<level>..._s<hash>), claim 3 reads the studies made with the
+same --set and --variant (results/<scene>/study_<variant>/runs.csv), and the claims go to
+results/claims_<variant>.md: the paper's scheme and the default side by side.
 """
 import argparse
 import csv
@@ -19,13 +23,15 @@ import sys
 import time
 from pathlib import Path
 
-from .common import console_log, fmt, have_openfoam, read_json, results_root, write_text
+from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, results_root, sets_tag,
+                     variant_folder, write_text)
 from .comparison import compare, curve_values
 from .report import METHOD_LABEL, _table, read_csv
 from . import executors
 from .runner import Context, RunSpec, run_many
 from .scenes import level_order, load_scene
 from .stability import fixed_inlet_case
+from .study import tables_folder
 
 MUCH_SMALLER = 0.5     # claim 1: "much smaller" = buffer std below half the fixed one
 EQUAL_Q = 0.2          # claim 1: both variants carry q within 20 %
@@ -141,19 +147,28 @@ INLET_PAIRS = {
 }
 
 
-def claim_inlet(ctx, results, jobs, threads, log, ids, executor=None):
+def mps_spec(scene, level, sets=None, name=None, extra=None, **kw):
+    """An MPS run with the variant's overrides (sets) and the claim's own (extra); the
+    variant's overrides name the folder (<name or mps_<level>>_s<hash>)."""
+    spec = RunSpec(scene, "mps", level, name=name, sets=dict(sets or {}, **(extra or {})), **kw)
+    if sets:
+        spec.name += "_" + sets_tag(sets)
+    return spec
+
+
+def claim_inlet(ctx, results, jobs, threads, log, ids, executor=None, sets=None, plot_suffix=""):
     out = []
     items = []
     for pid in ids:
         name, level, probes, fixed = INLET_PAIRS[pid]
         scene = load_scene(name)
-        buf = RunSpec(scene, "mps", level, threads=threads)
+        buf = mps_spec(scene, level, sets, threads=threads)
         if fixed is None:
-            fix = RunSpec(scene, "mps", level, name=f"mps_{level}_inletfixed",
-                          case_text=fixed_inlet_case(scene), threads=threads)
+            fix = mps_spec(scene, level, sets, name=f"mps_{level}_inletfixed",
+                           case_text=fixed_inlet_case(scene), threads=threads)
             fdir = results / name / "runs" / fix.name
         else:
-            fix = RunSpec(load_scene(fixed), "mps", level, threads=threads)
+            fix = mps_spec(load_scene(fixed), level, sets, threads=threads)
             fdir = results / fixed / "runs" / fix.name
         items += [(buf, results / name / "runs" / buf.name), (fix, fdir)]
     recs = run_many(items, ctx, jobs, log=log, executor=executor)
@@ -185,7 +200,7 @@ def claim_inlet(ctx, results, jobs, threads, log, ids, executor=None):
             verdict, why = inlet_verdict(sb, sf, qb, qf, q,
                                          fixed_status=(f"{rf.get('status')}: {rf.get('reason')}, at t = "
                                                        f"{fmt(rf.get('failure_time_s'))} s") if rf else None)
-        png = plot_inlet(results / f"claims_inlet_{pid}.png", pid, series, probes, (w0, w1))
+        png = plot_inlet(results / f"claims_inlet_{pid}{plot_suffix}.png", pid, series, probes, (w0, w1))
         what = ("the same case with fixed inlet particles (eq. 24), outlet unchanged" if fixed is None
                 else f"mpsCases/{fixed}.toml (fixed inlet particles and the depth-controlled outlet)")
         out.append({"id": pid, "scene": name, "level": level, "spacing": scene.spacing_at(level),
@@ -236,13 +251,14 @@ def near_wall_rmse(cmp_rec, curve, fraction=0.25):
     return math.sqrt(sum((m - v) ** 2 for _, m, v in sel) / len(sel))
 
 
-def claim_wall_law(ctx, results, jobs, threads, log, scene_name, levels, reference, executor=None):
+def claim_wall_law(ctx, results, jobs, threads, log, scene_name, levels, reference, executor=None,
+                   sets=None):
     scene = load_scene(scene_name)
     items = []
     for lvl in level_order(levels):
-        on = RunSpec(scene, "mps", lvl, threads=threads)
-        off = RunSpec(scene, "mps", lvl, name=f"mps_{lvl}_nowalllaw",
-                      sets={"turbulence.wall_law": "false"}, threads=threads)
+        on = mps_spec(scene, lvl, sets, threads=threads)
+        off = mps_spec(scene, lvl, sets, name=f"mps_{lvl}_nowalllaw",
+                       extra={"turbulence.wall_law": "false"}, threads=threads)
         items += [(on, results / scene_name / "runs" / on.name), (off, results / scene_name / "runs" / off.name)]
     if reference is None:
         ref = RunSpec(scene, "vof", "medium", threads=threads)
@@ -287,14 +303,15 @@ def claim_wall_law(ctx, results, jobs, threads, log, scene_name, levels, referen
 QUANTITIES = (("surface", "free surface"), ("profile", "velocity profile"), ("bed_pressure", "bed pressure"))
 
 
-def claim_accuracy(results, scenes):
+def claim_accuracy(results, scenes, sets=None, variant=None):
     out = []
     for name in scenes:
-        path = results / name / "runs.csv"
+        tables = tables_folder(results, name, sets, variant)
+        path = tables / "runs.csv"
         if not path.is_file():
             continue
         rows = [r for r in read_csv(path) if r.get("status") == "ok"]
-        info = (read_json(results / name / "study.json") or {}).get("curve_info", {})
+        info = (read_json(tables / "study.json") or {}).get("curve_info", {})
         for kind, label in QUANTITIES:
             curves = [c for c, i in info.items() if i.get("kind") == kind and
                       (kind != "profile" or c.endswith("_speed_norm"))]
@@ -362,6 +379,10 @@ def write_claims(path, c1, c2, c3, meta):
     md = ["# The paper's claims, measured", "",
           f"Regenerated {time.strftime('%Y-%m-%d %H:%M')} by `{meta['command']}` from the runs "
           f"under `{meta['results']}` (solver `{meta['wcmps']}`).", "",
+          (f"WC-MPS overrides on every run: {', '.join(f'`{k}={v}`' for k, v in meta['sets'].items())} "
+           f"(variant `{meta['variant']}`)." if meta.get("sets") else
+           "WC-MPS: the case files as they are (the project's default scheme; "
+           "`--set 'mps.scheme=\"paper\"' --variant paper` gives the paper's)."), "",
           "## What the references are", ""] + [f"- {s}" for s in STAND_INS] + [""]
 
     md += ["## 1. The buffer-zone inlet oscillates much less than the fixed-particle inlet", "",
@@ -474,9 +495,18 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--results", help="results folder (default results/)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="case override for every MPS run (wcmps --set; TOML value); claim 3 reads "
+                    "the studies made with the same --set/--variant; writes results/claims_<variant>.md")
+    ap.add_argument("--variant", help="name of a --set variant (default set-<hash>)")
     executors.add_arguments(ap)
     a = ap.parse_args(argv)
     executor = executors.from_args(a, ap)
+    try:
+        sets = parse_sets(a.set)
+    except ValueError as e:
+        ap.error(str(e))
+    name = variant_folder("claims", sets, a.variant)
     jobs = a.jobs or 1
     results = Path(a.results or results_root())
     results.mkdir(parents=True, exist_ok=True)
@@ -486,12 +516,12 @@ def main(argv=None):
 
     def claims():
         c1 = claim_inlet(ctx, results, jobs, a.np, log, a.inlet_pairs.split(","),
-                         executor) if "1" in which else []
+                         executor, sets, name[len("claims"):]) if "1" in which else []
         c2 = None
         if "2" in which:
             scene = a.wall_law_scene
             ref = None
-            study = read_json(results / scene / "study.json") or {}
+            study = read_json(tables_folder(results, scene, sets, a.variant) / "study.json") or {}
             fin = (study.get("finest") or {}).get("vof")
             if fin:
                 ref = read_json(results / scene / "runs" / fin / "run.json")
@@ -499,10 +529,14 @@ def main(argv=None):
                 c2 = {"scene": scene, "verdict": "not tested", "rows": [], "why": "no VOF reference run and no OpenFOAM"}
             else:
                 c2 = claim_wall_law(ctx, results, jobs, a.np, log, scene,
-                                    a.wall_law_levels.split(","), ref, executor)
-        scenes = a.study_scenes.split(",") if a.study_scenes else sorted(
-            p.parent.name for p in results.glob("*/runs.csv"))
-        c3 = claim_accuracy(results, scenes) if "3" in which else []
+                                    a.wall_law_levels.split(","), ref, executor, sets)
+        if a.study_scenes:
+            scenes = a.study_scenes.split(",")
+        else:
+            sub = variant_folder("study", sets, a.variant)
+            found = results.glob("*/runs.csv") if sub == "study" else results.glob(f"*/{sub}/runs.csv")
+            scenes = sorted(p.relative_to(results).parts[0] for p in found)
+        c3 = claim_accuracy(results, scenes, sets, a.variant) if "3" in which else []
         return c1, c2, c3
 
     done, code = executors.run_guarded("claims", claims)
@@ -510,9 +544,10 @@ def main(argv=None):
         return code
     c1, c2, c3 = done
     meta = {"command": " ".join(["scripts/claims"] + (argv if argv is not None else sys.argv[1:])),
-            "results": str(results), "wcmps": str(ctx.wcmps)}
-    write_claims(results / "claims.md", c1, c2, c3, meta)
-    log(f"written {results / 'claims.md'}")
+            "results": str(results), "wcmps": str(ctx.wcmps), "sets": sets,
+            "variant": a.variant or name[len("claims_"):]}
+    write_claims(results / f"{name}.md", c1, c2, c3, meta)
+    log(f"written {results / f'{name}.md'}")
     return 0
 
 

@@ -175,6 +175,20 @@ def console_log(tool):
     return log
 
 
+def sets_tag(sets):
+    """s<8 hex digits of the sorted overrides>: what names a variant's run folders
+    (mps_<level>_s<hash>), so that runs of different variants never share a folder."""
+    return "s" + json_sha256(sorted(sets.items()))[:8]
+
+
+def variant_folder(prefix, sets, variant=None):
+    """Where a tool writes its tables: <prefix> for the default scheme (no --set), else
+    <prefix>_<variant>, or <prefix>_set-<hash> when the variant has no name."""
+    if not sets:
+        return prefix
+    return f"{prefix}_{variant or 'set-' + json_sha256(sorted(sets.items()))[:8]}"
+
+
 def parse_sets(items):
     """{key: value} of `--set key=value` options (wcmps --set; the value TOML)."""
     out = {}

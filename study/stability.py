@@ -29,7 +29,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
-from .common import console_log, fmt, have_openfoam, json_sha256, parse_sets, read_json, results_root, write_json, write_text
+from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, results_root, sets_tag,
+                     variant_folder, write_json, write_text)
 from .comparison import compare, curve_values
 from . import executors
 from .runner import Context, RunSpec, run_many
@@ -178,7 +179,7 @@ def spec_for(scene, method, params, dflt, end_time, threads, timeout_s, mps_sets
     sp = RunSpec(scene, method, level, sets=sets, case_text=case_text,
                  end_time=end_time, threads=threads, timeout_s=timeout_s)
     if method == "mps" and mps_sets:
-        tags.append("s" + json_sha256(sorted(mps_sets.items()))[:8])
+        tags.append(sets_tag(mps_sets))
     sp.name = "_".join([method, level] + tags) + sp.name_suffix()
     return sp
 
@@ -278,9 +279,7 @@ def short_reason(cls, reason):
 def map_folder(sets, variant=None):
     """stability/ for the default scheme; stability_<variant>/ (or stability_set-<hash>/)
     for a map with --set, so that a variant's map never overwrites the default's."""
-    if not sets:
-        return "stability"
-    return "stability_" + (variant or "set-" + json_sha256(sorted(sets.items()))[:8])
+    return variant_folder("stability", sets, variant)
 
 
 def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None,

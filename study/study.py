@@ -1,12 +1,16 @@
 """The paired study of one scene: both methods at each level, compared, reported.
 
     scripts/study <scene> [--levels coarse,medium,fine] [--np N] [--jobs J] [--executor local|slurm]
+                          [--set KEY=VALUE ... [--variant NAME]]
 
 results/<scene>/
   runs/<method>_<level>/          one run each (run.json: inputs, hash, cost, status)
   compare/<run>_ref/              the run against the lines' references
   compare/<run>_vs_<other>/       the run against the other method's finest run
   runs.csv  report.md  speed_vs_accuracy.png  convergence.png
+  study_<variant>/                the same tables for the MPS runs with --set (e.g. the paper's
+                                  scheme, --set 'mps.scheme="paper"' --variant paper); its MPS
+                                  runs are runs/mps_<level>_s<hash>, the VOF runs are shared
 """
 import argparse
 import math
@@ -17,7 +21,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from . import executors, report
-from .common import console_log, have_openfoam, results_root, write_json
+from .common import console_log, have_openfoam, parse_sets, results_root, sets_tag, variant_folder, write_json
 from .comparison import compare, hydraulics
 from .runner import Context, RunSpec, run_many
 from .scenes import FOAM_LEVELS, LEVELS, level_order, load_scene, paired_scenes
@@ -29,7 +33,10 @@ BASE_COLUMNS = ["scene", "method", "level", "run", "spacing_m", "size", "size_ki
 
 
 def specs_for(scene, levels, methods, np_=1, end_time=None, sets=None, timeout_s=None):
+    """The runs of a study. sets: {method: {key: value}}; MPS overrides other than the
+    output intervals name the run folder (mps_<level>_s<hash>)."""
     out = []
+    tag = "_" + sets_tag((sets or {})["mps"]) if (sets or {}).get("mps") else ""
     iv = scene.output_interval_for(end_time)
     for method in methods:
         extra = dict((sets or {}).get(method, {}))
@@ -42,8 +49,11 @@ def specs_for(scene, levels, methods, np_=1, end_time=None, sets=None, timeout_s
         for level in level_order(levels):
             if method == "vof" and level not in FOAM_LEVELS:
                 continue
-            out.append(RunSpec(scene, method, level, sets=dict(extra), end_time=end_time,
-                               threads=np_, timeout_s=timeout_s))
+            spec = RunSpec(scene, method, level, sets=dict(extra), end_time=end_time,
+                           threads=np_, timeout_s=timeout_s)
+            if method == "mps":
+                spec.name += tag
+            out.append(spec)
     return out
 
 
@@ -88,13 +98,25 @@ def row_of(rec, ref_cmp, other_cmp, other, scene):
     return row
 
 
+def tables_folder(results, scene_name, mps_sets=None, variant=None):
+    """results/<scene>/ for the default scheme, results/<scene>/study_<variant>/ for --set."""
+    sub = variant_folder("study", mps_sets, variant)
+    base = Path(results or results_root()) / scene_name
+    return base if sub == "study" else base / sub
+
+
 def run_study(scene, levels, methods, np_=1, jobs=1, end_time=None, results=None,
               force=False, plots=True, log=print, ctx=None, timeout_s=None, vof_mesh=None,
-              executor=None):
+              executor=None, mps_sets=None, variant=None):
+    tables = tables_folder(results, scene.name, mps_sets, variant)
     results = Path(results or results_root()) / scene.name
-    results.mkdir(parents=True, exist_ok=True)
+    tables.mkdir(parents=True, exist_ok=True)
     ctx = ctx or Context().snapshot(results.parent / ".bin")
-    sets = {"vof": {"meshType": vof_mesh}} if vof_mesh else None
+    sets = {}
+    if vof_mesh:
+        sets["vof"] = {"meshType": vof_mesh}
+    if mps_sets:
+        sets["mps"] = dict(mps_sets)
     specs = specs_for(scene, levels, methods, np_, end_time, sets=sets, timeout_s=timeout_s)
     t0 = time.time()
     records = run_many([(s, results / "runs" / s.name) for s in specs], ctx, jobs, force, log,
@@ -154,9 +176,10 @@ def run_study(scene, levels, methods, np_=1, jobs=1, end_time=None, results=None
             "finest": {m: (r["name"] if r else None) for m, r in finest.items()},
             "comparisons_failed": [c.get("out") for c in cmps if not c.get("ok")],
             "cpu_count": os.cpu_count(), "load_average": os.getloadavg(),
+            "mps_sets": dict(mps_sets or {}), "variant": variant_folder("study", mps_sets, variant),
             "command": " ".join(sys.argv)}
-    report.write_all(results, scene, rows, curve_info, meta, by_run)
-    write_json(results / "study.json", dict(meta, curve_info=curve_info))
+    report.write_all(tables, scene, rows, curve_info, meta, by_run)
+    write_json(tables / "study.json", dict(meta, curve_info=curve_info))
     return rows, meta
 
 
@@ -179,6 +202,10 @@ def main(argv=None):
                     help="interFoam mesh type (Allrun -meshType): default body-fitted where the "
                          "reconstruct canary passes (the rebuilt solvers), else cartesian; "
                          "cartesian runs are named vof_<level>_cartesian")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="case override for every MPS run (wcmps --set; TOML value), e.g. "
+                    "'mps.scheme=\"paper\"'; the tables go to results/<scene>/study_<variant>/")
+    ap.add_argument("--variant", help="name of a --set study's folder (default set-<hash>)")
     ap.add_argument("--force", action="store_true", help="rerun even what the cache holds")
     ap.add_argument("--no-plots", action="store_true", help="no comparison plots (tables only)")
     executors.add_arguments(ap)
@@ -202,16 +229,22 @@ def main(argv=None):
     if scene.lines is None:
         ap.error(f"no compare/lines/{scene.name}.toml")
 
+    try:
+        mps_sets = parse_sets(a.set)
+    except ValueError as e:
+        ap.error(str(e))
+
     log = console_log("study")
     done, code = executors.run_guarded(
         "study", lambda: run_study(scene, levels, methods, a.np, a.jobs or 1, a.end_time, a.results,
                                    a.force, not a.no_plots, log, timeout_s=a.timeout,
-                                   vof_mesh=a.vof_mesh, executor=executor),
+                                   vof_mesh=a.vof_mesh, executor=executor, mps_sets=mps_sets,
+                                   variant=a.variant),
         interrupted="interrupted; finished runs are kept and will be reused")
     if code is not None:
         return code
     rows, meta = done
-    out = Path(a.results or results_root()) / scene.name
+    out = tables_folder(a.results, scene.name, mps_sets, a.variant)
     bad = [r for r in rows if r["status"] != "ok"]
     log(f"{len(rows)} runs ({sum(1 for r in rows if r.get('reused'))} reused), "
         f"{meta['total_wall_s']:.0f} s; report: {out / 'report.md'}")

@@ -45,6 +45,23 @@ class EndToEnd(TempDir, unittest.TestCase):
         self.assertEqual(p2.returncode, 0, p2.stdout + p2.stderr)
         self.assertIn(f"({len(rows)} reused)", p2.stdout)
 
+    def test_study_variant(self):
+        # --set/--variant: the MPS runs with the overrides in their own folders, the tables in
+        # study_<variant>/, the default study's tables untouched
+        p = run("study", SCENE, "--levels", "coarse", "--methods", "mps", "--end-time", str(TINY_END),
+                "--set", 'mps.scheme="paper"', "--variant", "paper", "--results", str(self.tmp))
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        out = self.tmp / SCENE / "study_paper"
+        for f in ("runs.csv", "report.md", "study.json"):
+            self.assertTrue((out / f).is_file(), f)
+        self.assertFalse((self.tmp / SCENE / "runs.csv").exists())
+        rows = read_csv(out / "runs.csv")
+        self.assertEqual(len(rows), 1)
+        self.assertRegex(rows[0]["run"], rf"^mps_coarse_T{TINY_END:g}_s[0-9a-f]{{8}}$")
+        self.assertEqual(rows[0]["status"], "ok")
+        cmd = (self.tmp / SCENE / "runs" / rows[0]["run"] / "command.txt").read_text()
+        self.assertIn('mps.scheme="paper"', cmd)
+
     def test_stability_sweep(self):
         p = run("stability", SCENE, "--methods", "mps", "--sweeps", "mps_beta", "--end-time",
                 str(TINY_END), "--jobs", "2", "--results", str(self.tmp))

@@ -215,6 +215,30 @@ class Classification(unittest.TestCase):
         self.assertEqual(map_folder(sets, "cons"), "stability_cons")
         self.assertRegex(map_folder(sets), r"^stability_set-[0-9a-f]{8}$")
 
+    def test_set_overrides_name_the_study_and_claims_runs_and_tables(self):
+        # scripts/study and scripts/claims --set: the MPS runs get their own folders (the
+        # battery's names, so the cache is shared), the VOF runs stay shared, the tables go to
+        # study_<variant>/ and claims_<variant>.md
+        from study import claims
+        from study.study import specs_for, tables_folder
+        sets = {"mps.scheme": '"paper"'}
+        specs = specs_for(self.scene, ["coarse", "medium"], ["mps", "vof"], sets={"mps": sets})
+        names = {(s.method, s.level): s.name for s in specs}
+        self.assertRegex(names[("mps", "coarse")], r"^mps_coarse_s[0-9a-f]{8}$")
+        self.assertEqual(names[("mps", "coarse")][len("mps_coarse"):], names[("mps", "medium")][len("mps_medium"):])
+        self.assertEqual(names[("vof", "coarse")], "vof_coarse")
+        mps = next(s for s in specs if s.method == "mps")
+        self.assertEqual(mps.sets, sets)
+        self.assertEqual([s.name for s in specs_for(self.scene, ["coarse"], ["mps"])], ["mps_coarse"])
+        self.assertEqual(tables_folder("/r", SCENE), Path("/r") / SCENE)
+        self.assertEqual(tables_folder("/r", SCENE, sets, "paper"), Path("/r") / SCENE / "study_paper")
+        self.assertRegex(tables_folder("/r", SCENE, sets).name, r"^study_set-[0-9a-f]{8}$")
+        off = claims.mps_spec(self.scene, "coarse", sets, name="mps_coarse_nowalllaw",
+                              extra={"turbulence.wall_law": "false"})
+        self.assertEqual(off.sets, dict(sets, **{"turbulence.wall_law": "false"}))
+        self.assertEqual(off.name, "mps_coarse_nowalllaw" + names[("mps", "coarse")][len("mps_coarse"):])
+        self.assertEqual(claims.mps_spec(self.scene, "coarse").name, "mps_coarse")
+
     def test_fixed_inlet_case(self):
         text = fixed_inlet_case(self.scene)
         case = tomllib.loads(text)
