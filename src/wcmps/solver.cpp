@@ -116,7 +116,8 @@ void Solver::numberDensityAndPressure(double dt) {
   // n and the surface flags by eqs. (5) and (22) in both models (output, shifting).
   maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta, config_.surfaceAsymmetry);
   if (continuity) {
-    const PressureEvolutionSettings settings{config_.eos, config_.densityDiffusion, config_.gravity};
+    const PressureEvolutionSettings settings{config_.eos, config_.densityDiffusion,
+                                             config_.gradientForm == PressureGradientForm::Conservative, config_.gravity};
     // Buffer particles keep their prescribed pressure; fluid particles advance theirs
     // (at t = 0, dt = 0: the initial pressure stands).
     for (std::size_t i = 0; i < particles_.size(); ++i)

@@ -1,11 +1,18 @@
 // The continuity-carried pressure (physics/pressure_evolution.hpp): a uniform compression
 // raises p by rho0 c0^2 |div u| dt in the interior, and still water under its hydrostatic
-// pressure stays as it is (the diffusion leaves rho0 g h alone).
+// pressure stays as it is (the diffusion leaves rho0 g h alone). With the conservative
+// gradient's adjoint divergence an inviscid free block keeps its kinetic plus elastic energy;
+// with the MPS divergence beside that gradient it does not.
 #include "wcmps/physics/pressure_evolution.hpp"
+#include "wcmps/physics/pressure_term.hpp"
 
 #include "particle_block.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
 
 using namespace wcmps;
 using test::kDl;
@@ -26,18 +33,82 @@ PressureEvolutionSettings settings() {
 }  // namespace
 
 TEST(PressureEvolution, UniformCompressionRaisesThePressureByRhoC2DivUDt) {
-  test::Scene s = test::makeScene(16, 12, 0.0, false);
-  const double a = 0.5, dt = 1e-4;  // u = -a (x, y): div u = -2a
-  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.u[i] = -a * s.ps.x[i], s.ps.v[i] = -a * s.ps.y[i];
-  const std::vector<double> pOld(s.ps.size(), 0.0);
-  evolvePressure(s.ps, s.list, s.k, settings(), dt, pOld);
-  int checked = 0;
-  for (std::size_t i = 0; i < s.ps.size(); ++i) {
-    if (!interior(s.ps, i, 16, 12)) continue;
-    EXPECT_NEAR(s.ps.p[i], 1000.0 * 400.0 * 2.0 * a * dt, 1e-9) << "particle " << i;
-    ++checked;
+  for (const bool slope : {false, true}) {
+    test::Scene s = test::makeScene(16, 12, 0.0, false);
+    const double a = 0.5, dt = 1e-4;  // u = -a (x, y): div u = -2a
+    for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.u[i] = -a * s.ps.x[i], s.ps.v[i] = -a * s.ps.y[i];
+    const std::vector<double> pOld(s.ps.size(), 0.0);
+    PressureEvolutionSettings set = settings();
+    set.slopeDivergence = slope;
+    evolvePressure(s.ps, s.list, s.k, set, dt, pOld);
+    int checked = 0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      if (!interior(s.ps, i, 16, 12)) continue;
+      EXPECT_NEAR(s.ps.p[i], 1000.0 * 400.0 * 2.0 * a * dt, 1e-9) << "particle " << i << (slope ? " (slope)" : " (MPS)");
+      ++checked;
+    }
+    EXPECT_GT(checked, 40);
   }
-  EXPECT_GT(checked, 40);
+}
+
+namespace {
+// Kinetic plus elastic energy per unit mass, sum_i |u_i|^2 / 2 + p_i^2 / (2 rho0^2 c0^2), of a
+// free block (jittered lattice, random velocities of 0.3 m/s, p = 0 at the start, no gravity,
+// no walls, no diffusion) after `steps` kick-drift-kick steps with the conservative gradient
+// and the continuity-carried pressure, as a fraction of the start's energy.
+double energyDrift(bool slopeDivergence, int steps, double courant) {
+  test::Scene s = test::makeScene(14, 14, 0.15, false);
+  PressureEvolutionSettings set = settings();
+  set.eos.c0 = 10.0;
+  set.diffusion = 0.0;
+  set.slopeDivergence = slopeDivergence;
+  const double rho0 = set.eos.rho0, c0 = set.eos.c0, dt = courant * kDl / c0;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> speed(0.0, 0.3);
+  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.u[i] = speed(rng), s.ps.v[i] = speed(rng), s.ps.p[i] = 0.0;
+  const double cell = s.k.reLaplacian + kDl;
+  auto relist = [&] {
+    s.grid.update(s.ps);
+    s.list.build(s.ps, s.grid, cell, 64);
+    s.scratch.resize(s.ps.size());
+  };
+  auto kick = [&] {
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Conservative, false, s.scratch);
+    for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.u[i] += 0.5 * dt * s.scratch.px[i], s.ps.v[i] += 0.5 * dt * s.scratch.py[i];
+  };
+  auto energy = [&] {
+    double e = 0.0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i)
+      e += 0.5 * (s.ps.u[i] * s.ps.u[i] + s.ps.v[i] * s.ps.v[i]) + 0.5 * s.ps.p[i] * s.ps.p[i] / (rho0 * rho0 * c0 * c0);
+    return e;
+  };
+  relist();
+  const double start = energy();
+  for (int step = 0; step < steps; ++step) {
+    // u half a step, then x and p a whole step with that u (p's rate the mean of its rates
+    // at the old and the new positions: time-symmetric), then u the other half.
+    kick();
+    std::vector<double> pOld = s.ps.p;
+    evolvePressure(s.ps, s.list, s.k, set, 0.5 * dt, pOld);
+    for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.x[i] += dt * s.ps.u[i], s.ps.y[i] += dt * s.ps.v[i];
+    relist();
+    pOld = s.ps.p;
+    evolvePressure(s.ps, s.list, s.k, set, 0.5 * dt, pOld);
+    kick();
+  }
+  return (energy() - start) / start;
+}
+}  // namespace
+
+TEST(PressureEvolution, AdjointDivergenceKeepsTheEnergyOfAnInviscidBlock) {
+  const double slope = energyDrift(true, 400, 0.1), slopeHalf = energyDrift(true, 800, 0.05);
+  const double mps = energyDrift(false, 400, 0.1), mpsHalf = energyDrift(false, 800, 0.05);
+  std::printf("energy change over 0.4 c0/dl: adjoint divergence %+.2e (%+.2e at dt/2), MPS divergence %+.2e (%+.2e at dt/2)\n",
+              slope, slopeHalf, mps, mpsHalf);
+  EXPECT_LT(std::abs(slope), 3e-3);
+  EXPECT_LT(std::abs(slopeHalf), 0.35 * std::abs(slope));
+  EXPECT_GT(std::abs(mps), 10.0 * std::abs(slope));
+  EXPECT_GT(std::abs(mpsHalf), 0.8 * std::abs(mps));
 }
 
 TEST(PressureEvolution, StillWaterKeepsItsHydrostaticPressure) {

@@ -9,12 +9,13 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
                     const PressureEvolutionSettings& s, double dt, const std::vector<double>& pOld) {
   const auto count = static_cast<long>(list.count());
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
-  const double divergenceScale = kDimensions / n0;
+  const double divergenceScale = kDimensions / (s.slopeDivergence ? k.density.slope : n0);
   const double laplacianScale = 2.0 * kDimensions / (k.density.lambda * n0);
   const double rho0 = s.eos.rho0, c0 = s.eos.c0;
   const double compressibility = rho0 * c0 * c0;
   const double diffusivity = s.diffusion * 0.5 * re * c0;
   const double gx = s.gravity.x(), gy = s.gravity.y();
+  withOption(s.slopeDivergence, [&](auto slope) {
   withOption(k.solidWeight != 1.0, [&](auto weighted) {
 #pragma omp parallel for schedule(static)
     for (long il = 0; il < count; ++il) {
@@ -26,15 +27,26 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         const Kind kj = ps.kind[j];
         if (kj == Kind::Storage) return;
         double w = kernelWeightInside(r2, inverseRe);
+        double e;  // the divergence's pair weight
+        if constexpr (slope) {
+          const double r = std::sqrt(r2);
+          e = kernelSlopeInside(r, inverseRe) / r;
+        } else {
+          e = w / r2;
+        }
         const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
-        if constexpr (weighted) w *= k.weightOf(kj);
+        if constexpr (weighted) {
+          w *= k.weightOf(kj);
+          e *= k.weightOf(kj);
+        }
         const double du = solid ? -ui : ps.u[j] - ui, dv = solid ? -vi : ps.v[j] - vi;
-        divergence += (du * dx + dv * dy) * w / r2;
+        divergence += (du * dx + dv * dy) * e;
         if (!solid) laplacian += (pOld[j] - pi - rho0 * (gx * dx + gy * dy)) * w;
       });
       ps.p[i] = s.eos.limitTension(
           pi + dt * (-compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian));
     }
+  });
   });
 }
 

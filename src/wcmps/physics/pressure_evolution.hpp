@@ -6,6 +6,12 @@
 // Colagrossi 2009 / Antuono et al. 2010 (delta-SPH), whose pair difference
 // p_j - p_i - rho0 g.(r_j - r_i) leaves the hydrostatic part alone (Fourtakis' correction).
 //   <div u>_i = (d / n0) sum_j (u_j - u_i).r_ij W_ij / r_ij^2        (the MPS divergence)
+// or, with the conservative pressure gradient (physics/pressure_term.hpp),
+//   <div u>_i = (d / S) sum_j (u_j - u_i).r_ij (-W'(r_ij)) / r_ij,  S = sum_lattice(-W' r),
+// the gradient's adjoint: then the work of the pressure forces is exactly the change of the
+// elastic energy sum_i V p_i^2 / (2 rho0 c0^2), and an inviscid block keeps its energy
+// (d/dt of n_i itself, scaled; tests/wcmps/test_pressure_evolution.cpp). The MPS divergence
+// beside that gradient is not its adjoint, and the mismatch feeds particle noise.
 //   <lap f>_i = (2d / (lambda n0)) sum_j (f_j - f_i) W_ij            (eq. (12)),
 // both over r_e of the number density; h = r_e / 2. Wall and dummy particles count in the
 // divergence at rest (u = 0); the diffusion runs between fluid and inlet particles only.
@@ -28,6 +34,7 @@ namespace wcmps {
 struct PressureEvolutionSettings {
   EquationOfState eos;     // rho0, c0 and the tension rule (clipped, floored or kept)
   double diffusion = 0.1;  // delta
+  bool slopeDivergence = false;  // the conservative gradient's adjoint divergence (above)
   Vec2 gravity = Vec2(0.0, -9.81);
 };
 
