@@ -396,6 +396,22 @@ def area_fraction(frames, dl, bed, x0=0.0, half_width=None, bed_offset=0.0):
     return float(np.mean(fr_vals)) if fr_vals else math.nan
 
 
+def volume_surface(frames, dl, bed, x0, half_width=None):
+    """The surface the water's volume gives at a gauge: per frame the bed under the strip
+    |x - x0| < half_width (default 2 Δl) plus N Δl² of its fluid particles over the strip's
+    width; the mean over frames. Where the column is water from the bed up (the pool), it
+    does not depend on where one puts the top particle's surface, which the gauge's
+    top particle + Δl/2 does: a top row packed closer than Δl reads low there."""
+    hw = 2.0 * dl if half_width is None else half_width
+    yb = float(np.mean(bed(np.linspace(x0 - hw, x0 + hw, 41))))
+    vals = []
+    for _, fr in frames:
+        sel = (fr["kind"] == 0) & (np.abs(fr["x"] - x0) < hw)
+        if sel.any():
+            vals.append(yb + sel.sum() * dl * dl / (2.0 * hw))
+    return float(np.mean(vals)) if vals else math.nan
+
+
 def critical_flow_depth(q, hump_height, g=G):
     """Upstream depth of subcritical flow over a hump with critical depth at its top:
     y + q²/(2g y²) = hump_height + 1.5 y_c, y_c = (q²/g)^(1/3), the subcritical root."""
@@ -537,6 +553,9 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
         res["crest_row"] = {"speed_ms": speed, "y_m": y_row, "height_above_bed_m": h_row,
                             "samples": n, "ideal_ms": ideal, "H_e_m": he,
                             "ratio": speed / ideal if ideal else math.nan}
+        hx = scene.gauges.get("head", next(iter(scene.gauges.values()), None))
+        if hx is not None:
+            res["head_volume"] = gauge_metrics(volume_surface(frames, dl, bed, hx), hx, q, bed, hd)
         res["area_fraction"] = area_fraction(frames, dl, bed)
         res["area_fraction_bed_half"] = area_fraction(frames, dl, bed, bed_offset=0.5 * dl)
         res["frames"] = len(frames)
@@ -745,10 +764,14 @@ def render(entries, meta):
               "over the area between the bed and the surface (top particle + Δl/2) there; 1 = "
               "no bulking (in brackets: from bed + Δl/2, the paper layout's first fluid cell "
               "edge). C line: C from the comparison tool's surface line over x_head ± H_d/4 (the "
-              "study's hyd.discharge_coefficient). Nappe: RMSE of the time-mean surface against the lines' reference "
-              "(USACE upper nappe, H/H_d = 1).", "",
+              "study's hyd.discharge_coefficient). η vol, C vol: the same at the head gauge from the "
+              "surface the water's volume gives (bed + N Δl² over a 4 Δl strip, each particle a "
+              "Δl × Δl cell; for the paper layout add Δl/2), which does not depend on where the top "
+              "particle's surface is drawn; C vol err against the WES C at its own H_e/H_d. Nappe: RMSE "
+              "of the time-mean surface against the lines' reference (USACE upper nappe, H/H_d = 1).", "",
               *_head(["scene", "Δl [m]", "gauge", "x [m]", "η [m]", "H_e [m]", "H_e/H_d", "C", "C WES",
-                     "C err [%]", "C line", "crest row \\|u\\| [m/s]", "√(2g(H_e−y))", "ratio", "row y [m]",
+                     "C err [%]", "C line", "η vol [m]", "C vol", "C vol err [%]",
+                     "crest row \\|u\\| [m/s]", "√(2g(H_e−y))", "ratio", "row y [m]",
                      "area fraction", "nappe RMSE [mm]", "CPU [s]", "note"])]
         for e in og:
             m = e.get("metrics") or {}
@@ -763,14 +786,16 @@ def render(entries, meta):
                          _pct(gm.get("C_error_pct"))]
                 if first:
                     af = m.get("area_fraction")
+                    hv = m.get("head_volume") or {}
                     cells += [_f((m.get("hyd") or {}).get("discharge_coefficient")),
+                              _f(hv.get("eta_m"), 4), _f(hv.get("C")), _pct(hv.get("C_error_pct")),
                               _f(cr.get("speed_ms")), _f(cr.get("ideal_ms")), _f(cr.get("ratio")),
                               _f(cr.get("y_m"), 3),
                               (_f(af) + (f" ({_f(m.get('area_fraction_bed_half'))})" if af is not None else "")),
                               _f(1000 * nappe["rmse"]) if nappe.get("rmse") is not None else "",
                               _f(e.get("cpu_s")), status_of(e)]
                 else:
-                    cells += [""] * 9
+                    cells += [""] * 12
                 L.append(_row(cells))
                 first = False
                 if gm:
@@ -778,6 +803,11 @@ def render(entries, meta):
                     put(e, f"ogee.{gname}.H_e", gm["H_e_m"], unit="m", note="eta + U^2/2g")
                     put(e, f"ogee.{gname}.C", gm["C"], reference=gm["C_wes"], error_pct=gm["C_error_pct"],
                         unit="m^0.5/s", note="WES 2.20 (H_e/H_d)^0.12")
+            hv = m.get("head_volume")
+            if hv and finite_(hv.get("C")):
+                put(e, "ogee.head.eta_volume", hv["eta_m"], unit="m", note="bed + N dl^2 / width")
+                put(e, "ogee.head.C_volume", hv["C"], reference=hv["C_wes"], error_pct=hv["C_error_pct"],
+                    unit="m^0.5/s", note="from the volume surface; WES 2.20 (H_e/H_d)^0.12")
             if m:
                 put(e, "ogee.crest_row_speed", cr.get("speed_ms"), reference=cr.get("ideal_ms"),
                     error_pct=100 * (cr["ratio"] - 1) if finite_(cr.get("ratio")) else None,

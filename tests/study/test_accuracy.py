@@ -214,6 +214,24 @@ class Ogee(unittest.TestCase):
         self.assertLess(acc.area_fraction([(0.0, fr)], self.dl, b), 0.96)
 
 
+    def test_volume_surface(self):
+        b = acc.Bed([[-1, -0.075], [1, -0.075]])
+        dl = self.dl
+        xs = (np.arange(-10, 10) + 0.5) * dl - 0.125
+        # ten full rows from the bed: the volume's surface is bed + 10 Δl, as the top particle's
+        X, K = np.meshgrid(xs, np.arange(10))
+        Y = -0.075 + (K + 0.5) * dl
+        fr = frame(X.ravel(), Y.ravel())
+        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125), -0.075 + 10 * dl)
+        # the top row packed to 0.8 Δl over the one below: the top particle + Δl/2 reads 0.2 Δl
+        # low, the volume does not
+        Y = np.where(K == 9, Y - 0.2 * dl, Y)
+        fr = frame(X.ravel(), Y.ravel())
+        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125), -0.075 + 10 * dl)
+        self.assertAlmostEqual(acc.free_surface(fr, dl, -0.125 - 2 * dl, -0.125 + 2 * dl),
+                               -0.075 + 9.8 * dl)
+
+
 class CurvedBed(unittest.TestCase):
     def test_critical_flow_theory(self):
         self.assertAlmostEqual(acc.critical_flow_depth(0.1115, 0.30), 0.459, delta=0.001)
