@@ -32,6 +32,19 @@ void withOption(bool on, Body&& body) {
   else body(std::false_type{});
 }
 
+// withOptions(body, a, b, ...) calls body(A, B, ...), each argument std::true_type or
+// std::false_type as its flag is on or off: withOption nested once per flag, without the
+// nesting in the sweep.
+template <class Body>
+void withOptions(Body&& body) {
+  body();
+}
+
+template <class Body, class... Flags>
+void withOptions(Body&& body, bool first, Flags... rest) {
+  withOption(first, [&](auto flag) { withOptions([&](auto... flags) { body(flag, flags...); }, rest...); });
+}
+
 // Per-step scratch arrays, sized once, reused every step.
 struct Scratch {
   std::vector<double> ax, ay;  // prediction: viscous + gravity acceleration

@@ -15,8 +15,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   const double compressibility = rho0 * c0 * c0;
   const double diffusivity = s.diffusion * 0.5 * re * c0;
   const double gx = s.gravity.x(), gy = s.gravity.y();
-  withOption(s.slopeDivergence, [&](auto slope) {
-  withOption(k.solidWeight != 1.0, [&](auto weighted) {
+  withOptions([&](auto slope, auto weighted) {
 #pragma omp parallel for schedule(static)
     for (long il = 0; il < count; ++il) {
       const auto i = static_cast<std::size_t>(il);
@@ -46,8 +45,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       ps.p[i] = s.eos.limitTension(
           pi + dt * (-compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian));
     }
-  });
-  });
+  }, s.slopeDivergence, k.solidWeight != 1.0);
 }
 
 }  // namespace wcmps

@@ -21,39 +21,37 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
   const double asymmetry2 = asymmetry * asymmetry * k.spacing * k.spacing;
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   double maxError = 0.0;
-  withOption(k.solidWeight != 1.0, [&](auto weighted) {
-    withOption(asymmetry > 0.0, [&](auto asymmetric) {
-      double largest = 0.0;
+  withOptions([&](auto weighted, auto asymmetric) {
+    double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
-      for (long il = 0; il < count; ++il) {
-        const auto i = static_cast<std::size_t>(il);
-        const Kind ki = ps.kind[i];
-        if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
-        double n = 0.0, mx = 0.0, my = 0.0;
-        list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
-          double w = kernelWeightInside(r2, inverseRe);
-          if constexpr (weighted) w *= k.weightOf(ps.kind[j]);
-          n += w;
-          if constexpr (asymmetric) {
-            mx += w * dx;
-            my += w * dy;
-          }
-        });
-        ps.n[i] = n;
-        bool surface = isFreeSurface(n, n0, beta);
-        if constexpr (asymmetric) surface = surface && mx * mx + my * my > asymmetry2 * n * n;
-        ps.surface[i] = surface ? 1 : 0;
-        const double p = surface ? 0.0 : eos.pressure(n, n0);
-        // Buffer particles keep their prescribed hydrostatic pressure unless they are
-        // compressed past it: a kinematic buffer particle that runs into slower fluid at
-        // the surface (both p = 0 there) would otherwise close in to half a spacing and
-        // fire the fluid particle off (measured in the channel: 2.6 m/s at t = 1.48 s).
-        ps.p[i] = ki == Kind::InflowBuffer ? std::max(ps.p[i], p) : p;
-        if (ki == Kind::Fluid && !surface) largest = std::max(largest, std::abs(n / n0 - 1.0));
-      }
-      maxError = largest;
-    });
-  });
+    for (long il = 0; il < count; ++il) {
+      const auto i = static_cast<std::size_t>(il);
+      const Kind ki = ps.kind[i];
+      if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
+      double n = 0.0, mx = 0.0, my = 0.0;
+      list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+        double w = kernelWeightInside(r2, inverseRe);
+        if constexpr (weighted) w *= k.weightOf(ps.kind[j]);
+        n += w;
+        if constexpr (asymmetric) {
+          mx += w * dx;
+          my += w * dy;
+        }
+      });
+      ps.n[i] = n;
+      bool surface = isFreeSurface(n, n0, beta);
+      if constexpr (asymmetric) surface = surface && mx * mx + my * my > asymmetry2 * n * n;
+      ps.surface[i] = surface ? 1 : 0;
+      const double p = surface ? 0.0 : eos.pressure(n, n0);
+      // Buffer particles keep their prescribed hydrostatic pressure unless they are
+      // compressed past it: a kinematic buffer particle that runs into slower fluid at
+      // the surface (both p = 0 there) would otherwise close in to half a spacing and
+      // fire the fluid particle off (measured in the channel: 2.6 m/s at t = 1.48 s).
+      ps.p[i] = ki == Kind::InflowBuffer ? std::max(ps.p[i], p) : p;
+      if (ki == Kind::Fluid && !surface) largest = std::max(largest, std::abs(n / n0 - 1.0));
+    }
+    maxError = largest;
+  }, k.solidWeight != 1.0, asymmetry > 0.0);
   return maxError;
 }
 
@@ -64,70 +62,64 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   const bool conservativeForm = form == PressureGradientForm::Conservative;
   const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
 
-  withOption(corrected, [&](auto correct) {
-  withOption(conservativeForm, [&](auto conservative) {
-  withOption(k.solidWeight != 1.0, [&](auto weighted) {
-    withOption(wallNormalOnly, [&](auto normalOnly) {
+  withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly) {
 #pragma omp parallel for schedule(static)
-      for (long il = 0; il < count; ++il) {
-        const auto i = static_cast<std::size_t>(il);
-        if (!ps.isFluid(i)) continue;
-        double pMin = ps.p[i];
-        double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
-        double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
-        list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
-          if (ps.kind[j] == Kind::Dummy) return;
-          double e;
-          if constexpr (conservative) {
-            const double r = std::sqrt(r2);
-            e = kernelSlopeInside(r, inverseRe) / r;
-          } else {
-            e = kernelWeightInside(r2, inverseRe) / r2;
-          }
-          if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
-          if constexpr (normalOnly) {
-            if (ps.kind[j] == Kind::Wall) {
-              // Only the part of r_ij along the wall's normal: a smooth wall exerts no
-              // tangential pressure force (pressure_term.hpp).
-              const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;
-              dx = along * nx;
-              dy = along * ny;
-            }
-          }
-          const double pj = ps.p[j];
-          s1x += pj * dx * e;
-          s1y += pj * dy * e;
-          s0x += dx * e;
-          s0y += dy * e;
-          if constexpr (correct) {
-            mxx += e * dx * dx;
-            mxy += e * dx * dy;
-            myy += e * dy * dy;
-          }
-          pMin = std::min(pMin, pj);
-        });
-        // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
-        const double pRef = form == PressureGradientForm::Minimum      ? pMin
-                            : form == PressureGradientForm::Difference ? ps.p[i]
-                                                                       : -ps.p[i];
-        const double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
-        scratch.px[i] = scale * gx;
-        scratch.py[i] = scale * gy;
-        if constexpr (correct) {
-          // A = (d / norm) sum e r r^T is I on the full lattice; where it is far from
-          // invertible (a splash, a lone particle) the plain form stands.
-          const double a = -scale * rho0, axx = a * mxx, axy = a * mxy, ayy = a * myy;
-          const double det = axx * ayy - axy * axy;
-          if (det > kMinCorrectionDeterminant) {
-            scratch.px[i] = scale * (ayy * gx - axy * gy) / det;
-            scratch.py[i] = scale * (axx * gy - axy * gx) / det;
+    for (long il = 0; il < count; ++il) {
+      const auto i = static_cast<std::size_t>(il);
+      if (!ps.isFluid(i)) continue;
+      double pMin = ps.p[i];
+      double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
+      double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
+      list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+        if (ps.kind[j] == Kind::Dummy) return;
+        double e;
+        if constexpr (conservative) {
+          const double r = std::sqrt(r2);
+          e = kernelSlopeInside(r, inverseRe) / r;
+        } else {
+          e = kernelWeightInside(r2, inverseRe) / r2;
+        }
+        if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
+        if constexpr (normalOnly) {
+          if (ps.kind[j] == Kind::Wall) {
+            // Only the part of r_ij along the wall's normal: a smooth wall exerts no
+            // tangential pressure force (pressure_term.hpp).
+            const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;
+            dx = along * nx;
+            dy = along * ny;
           }
         }
+        const double pj = ps.p[j];
+        s1x += pj * dx * e;
+        s1y += pj * dy * e;
+        s0x += dx * e;
+        s0y += dy * e;
+        if constexpr (correct) {
+          mxx += e * dx * dx;
+          mxy += e * dx * dy;
+          myy += e * dy * dy;
+        }
+        pMin = std::min(pMin, pj);
+      });
+      // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
+      const double pRef = form == PressureGradientForm::Minimum      ? pMin
+                          : form == PressureGradientForm::Difference ? ps.p[i]
+                                                                     : -ps.p[i];
+      const double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
+      scratch.px[i] = scale * gx;
+      scratch.py[i] = scale * gy;
+      if constexpr (correct) {
+        // A = (d / norm) sum e r r^T is I on the full lattice; where it is far from
+        // invertible (a splash, a lone particle) the plain form stands.
+        const double a = -scale * rho0, axx = a * mxx, axy = a * mxy, ayy = a * myy;
+        const double det = axx * ayy - axy * axy;
+        if (det > kMinCorrectionDeterminant) {
+          scratch.px[i] = scale * (ayy * gx - axy * gy) / det;
+          scratch.py[i] = scale * (axx * gy - axy * gx) / det;
+        }
       }
-    });
-  });
-  });
-  });
+    }
+  }, corrected, conservativeForm, k.solidWeight != 1.0, wallNormalOnly);
 }
 
 }  // namespace wcmps
