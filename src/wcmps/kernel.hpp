@@ -28,4 +28,11 @@ namespace wcmps {
   return 3.0 * s * s * inverseRe;
 }
 
+// -W'(r) / r for a pair inside r_e, from r^2: the conservative gradient's pair weight, and
+// that of its adjoint divergence (physics/pressure_evolution.hpp).
+[[nodiscard]] inline double kernelSlopeOverDistance(double r2, double inverseRe) noexcept {
+  const double r = std::sqrt(r2);
+  return kernelSlopeInside(r, inverseRe) / r;
+}
+
 }  // namespace wcmps

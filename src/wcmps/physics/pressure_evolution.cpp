@@ -28,8 +28,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         double w = kernelWeightInside(r2, inverseRe);
         double e;  // the divergence's pair weight
         if constexpr (slope) {
-          const double r = std::sqrt(r2);
-          e = kernelSlopeInside(r, inverseRe) / r;
+          e = kernelSlopeOverDistance(r2, inverseRe);
         } else {
           e = w / r2;
         }

@@ -74,8 +74,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         if (ps.kind[j] == Kind::Dummy) return;
         double e;
         if constexpr (conservative) {
-          const double r = std::sqrt(r2);
-          e = kernelSlopeInside(r, inverseRe) / r;
+          e = kernelSlopeOverDistance(r2, inverseRe);
         } else {
           e = kernelWeightInside(r2, inverseRe) / r2;
         }
