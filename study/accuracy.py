@@ -44,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import (console_log, fmt, json_sha256, parse_sets, read_json, results_root, sets_tag,
+from .common import (console_log, fmt, parse_sets, read_json, results_root, sets_hash, sets_tag,
                      write_json, write_text)
 from .comparison import compare, hydraulics
 from . import executors
@@ -379,16 +379,25 @@ def crest_bottom_row(frames, dl, bed, x0=0.0, half_width=None):
     return float(np.mean(speeds)), float(np.mean(ys)), float(np.mean(hs)), len(speeds)
 
 
+def strip_bed(bed, x0, hw):
+    """Mean bed height under the strip |x - x0| < hw."""
+    return float(np.mean(bed(np.linspace(x0 - hw, x0 + hw, 41))))
+
+
+def strip_fluid(frame, x0, hw):
+    """The fluid particles of a frame in the strip |x - x0| < hw (a mask)."""
+    return (frame["kind"] == 0) & (np.abs(frame["x"] - x0) < hw)
+
+
 def area_fraction(frames, dl, bed, x0=0.0, half_width=None, bed_offset=0.0):
     """Particle area fraction over the crest: per frame N Δl² of the fluid particles with
     |x - x0| < half_width (default Δl) over the area between the bed (+ bed_offset) and the
     surface (top particle + Δl/2) on that strip; the mean over frames. 1 = no bulking."""
     hw = dl if half_width is None else half_width
-    xs = np.linspace(x0 - hw, x0 + hw, 41)
-    yb = float(np.mean(bed(xs))) + bed_offset
+    yb = strip_bed(bed, x0, hw) + bed_offset
     fr_vals = []
     for _, fr in frames:
-        sel = (fr["kind"] == 0) & (np.abs(fr["x"] - x0) < hw)
+        sel = strip_fluid(fr, x0, hw)
         if not sel.any():
             continue
         top = fr["y"][sel].max() + 0.5 * dl
@@ -403,10 +412,10 @@ def volume_surface(frames, dl, bed, x0, half_width=None):
     does not depend on where one puts the top particle's surface, which the gauge's
     top particle + Δl/2 does: a top row packed closer than Δl reads low there."""
     hw = 2.0 * dl if half_width is None else half_width
-    yb = float(np.mean(bed(np.linspace(x0 - hw, x0 + hw, 41))))
+    yb = strip_bed(bed, x0, hw)
     vals = []
     for _, fr in frames:
-        sel = (fr["kind"] == 0) & (np.abs(fr["x"] - x0) < hw)
+        sel = strip_fluid(fr, x0, hw)
         if sel.any():
             vals.append(yb + sel.sum() * dl * dl / (2.0 * hw))
     return float(np.mean(vals)) if vals else math.nan
@@ -446,7 +455,7 @@ def variant_name(sets, variant=None):
         return variant
     if not sets:
         return "default"
-    return "set-" + json_sha256(sorted(sets.items()))[:8]
+    return "set-" + sets_hash(sets)
 
 
 def run_name(level, sets):
@@ -553,9 +562,8 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
         res["crest_row"] = {"speed_ms": speed, "y_m": y_row, "height_above_bed_m": h_row,
                             "samples": n, "ideal_ms": ideal, "H_e_m": he,
                             "ratio": speed / ideal if ideal else math.nan}
-        hx = scene.gauges.get("head", next(iter(scene.gauges.values()), None))
-        if hx is not None:
-            res["head_volume"] = gauge_metrics(volume_surface(frames, dl, bed, hx), hx, q, bed, hd)
+        hx = head["x_m"]
+        res["head_volume"] = gauge_metrics(volume_surface(frames, dl, bed, hx), hx, q, bed, hd)
         res["area_fraction"] = area_fraction(frames, dl, bed)
         res["area_fraction_bed_half"] = area_fraction(frames, dl, bed, bed_offset=0.5 * dl)
         res["frames"] = len(frames)

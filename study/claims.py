@@ -506,7 +506,7 @@ def main(argv=None):
         sets = parse_sets(a.set)
     except ValueError as e:
         ap.error(str(e))
-    name = variant_folder("claims", sets, a.variant)
+    suffix = variant_folder("", sets, a.variant)  # "" for the default, "_<variant>" for a --set
     jobs = a.jobs or 1
     results = Path(a.results or results_root())
     results.mkdir(parents=True, exist_ok=True)
@@ -516,7 +516,7 @@ def main(argv=None):
 
     def claims():
         c1 = claim_inlet(ctx, results, jobs, a.np, log, a.inlet_pairs.split(","),
-                         executor, sets, name[len("claims"):]) if "1" in which else []
+                         executor, sets, suffix) if "1" in which else []
         c2 = None
         if "2" in which:
             scene = a.wall_law_scene
@@ -545,9 +545,9 @@ def main(argv=None):
     c1, c2, c3 = done
     meta = {"command": " ".join(["scripts/claims"] + (argv if argv is not None else sys.argv[1:])),
             "results": str(results), "wcmps": str(ctx.wcmps), "sets": sets,
-            "variant": a.variant or name[len("claims_"):]}
-    write_claims(results / f"{name}.md", c1, c2, c3, meta)
-    log(f"written {results / f'{name}.md'}")
+            "variant": suffix[1:]}
+    write_claims(results / f"claims{suffix}.md", c1, c2, c3, meta)
+    log(f"written {results / f'claims{suffix}.md'}")
     return 0
 
 

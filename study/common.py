@@ -175,10 +175,15 @@ def console_log(tool):
     return log
 
 
+def sets_hash(sets):
+    """8 hex digits of the sorted overrides: what tells one variant's runs and tables from another's."""
+    return json_sha256(sorted(sets.items()))[:8]
+
+
 def sets_tag(sets):
-    """s<8 hex digits of the sorted overrides>: what names a variant's run folders
-    (mps_<level>_s<hash>), so that runs of different variants never share a folder."""
-    return "s" + json_sha256(sorted(sets.items()))[:8]
+    """s<sets_hash>: what names a variant's run folders (mps_<level>_s<hash>), so that runs of
+    different variants never share a folder."""
+    return "s" + sets_hash(sets)
 
 
 def variant_folder(prefix, sets, variant=None):
@@ -186,7 +191,7 @@ def variant_folder(prefix, sets, variant=None):
     <prefix>_<variant>, or <prefix>_set-<hash> when the variant has no name."""
     if not sets:
         return prefix
-    return f"{prefix}_{variant or 'set-' + json_sha256(sorted(sets.items()))[:8]}"
+    return f"{prefix}_{variant or 'set-' + sets_hash(sets)}"
 
 
 def parse_sets(items):

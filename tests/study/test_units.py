@@ -220,6 +220,7 @@ class Classification(unittest.TestCase):
         # battery's names, so the cache is shared), the VOF runs stay shared, the tables go to
         # study_<variant>/ and claims_<variant>.md
         from study import claims
+        from study.common import variant_folder
         from study.study import specs_for, tables_folder
         sets = {"mps.scheme": '"paper"'}
         specs = specs_for(self.scene, ["coarse", "medium"], ["mps", "vof"], sets={"mps": sets})
@@ -238,6 +239,9 @@ class Classification(unittest.TestCase):
         self.assertEqual(off.sets, dict(sets, **{"turbulence.wall_law": "false"}))
         self.assertEqual(off.name, "mps_coarse_nowalllaw" + names[("mps", "coarse")][len("mps_coarse"):])
         self.assertEqual(claims.mps_spec(self.scene, "coarse").name, "mps_coarse")
+        # the claims file and its plots: claims.md for the default, claims_<variant>.md for --set
+        self.assertEqual(variant_folder("", {}, "paper"), "")
+        self.assertEqual(variant_folder("", sets, "paper"), "_paper")
 
     def test_fixed_inlet_case(self):
         text = fixed_inlet_case(self.scene)
