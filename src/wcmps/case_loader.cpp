@@ -130,11 +130,16 @@ void readEos(TableReader t, CaseConfig& c) {
 
 void readTime(TableReader t, CaseConfig& c) {
   c.endTime = t.positive("end_time");
-  c.timeControl.courant = t.positive("courant", 0.2);
+  const TimeStepControl defaults = c.scheme == Scheme::Paper ? TimeStepControl::paper() : TimeStepControl{};
+  c.timeControl.courant = t.positive("courant", defaults.courant);
   if (c.timeControl.courant > 10.0) t.fail("courant", "a Courant number above 10 is not a time step");
-  c.timeControl.viscousFactor = t.positive("viscous_factor", 0.125);
-  c.timeControl.accelerationFactor = t.positive("acceleration_factor", 0.25);
-  c.timeControl.maxDt = t.positive("max_dt", 1.0e-3);
+  const bool withFlow = defaults.courantSpeed == CourantSpeed::SoundPlusFlow;
+  c.timeControl.courantSpeed = t.string("courant_speed", withFlow ? "sound_plus_flow" : "sound", {"sound", "sound_plus_flow"}) == "sound"
+                                   ? CourantSpeed::Sound
+                                   : CourantSpeed::SoundPlusFlow;
+  c.timeControl.viscousFactor = t.positive("viscous_factor", defaults.viscousFactor);
+  c.timeControl.accelerationFactor = t.positive("acceleration_factor", defaults.accelerationFactor);
+  c.timeControl.maxDt = t.positive("max_dt", defaults.maxDt);
   c.outputInterval = t.positive("output_interval", c.endTime / 20.0);
   c.probeInterval = t.positive("probe_interval", c.outputInterval / 10.0);
   c.checkpointInterval = t.number("checkpoint_interval", 0.0);

@@ -1,6 +1,7 @@
 #include "wcmps/particles.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace wcmps {
 
@@ -41,6 +42,13 @@ void Particles::reserve(std::size_t count) {
 
 std::size_t Particles::count(Kind k) const noexcept {
   return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
+}
+
+double Particles::largestFluidSpeed() const noexcept {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (isFluid(i)) largest = std::max(largest, std::hypot(u[i], v[i]));
+  return largest;
 }
 
 std::size_t Particles::bytes() const noexcept {

@@ -37,6 +37,8 @@ struct Particles {
   void add(Kind k, const Vec2& position, const Vec2& velocity = Vec2::Zero());
   void reserve(std::size_t count);
   [[nodiscard]] std::size_t count(Kind k) const noexcept;
+  // The largest |u| of the fluid particles (0 when there are none).
+  [[nodiscard]] double largestFluidSpeed() const noexcept;
   // Bytes held by the arrays (capacity).
   [[nodiscard]] std::size_t bytes() const noexcept;
   // Reorders every array so that new index i holds old index order[i].

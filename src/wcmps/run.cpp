@@ -140,7 +140,7 @@ int exitCode(RunStatus s) noexcept {
 
 std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
   const OperatorConstants k = operatorConstants(c);
-  const TimeStep dt = chooseTimeStep(c.timeControl, c.spacing, c.eos.c0, c.viscosity, 0.0);
+  const TimeStep dt = chooseTimeStep(c.timeControl, c.spacing, c.eos.c0, FlowMaxima{ps.largestFluidSpeed(), c.viscosity, 0.0});
   std::ostringstream out;
   out.precision(6);
   out << "case            " << c.name << " (" << c.file.string() << ")\n";
@@ -158,7 +158,8 @@ std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
   if (c.uMax) out << " (u_max " << *c.uMax << " m/s x ratio " << c.soundSpeedRatio.value_or(10.0) << ")";
   out << "\nEOS stiffness   " << c.eos.stiffness() << " Pa (gamma " << c.eos.gamma << ")\n";
   out << "dt              " << dt.dt << " s, set by the " << boundName(dt.bound) << " bound (Courant "
-      << c.timeControl.courant << ")\n";
+      << c.timeControl.courant << " on "
+      << (c.timeControl.courantSpeed == CourantSpeed::Sound ? "c0" : "c0 + |u|max") << ")\n";
   out << "turbulence      " << (c.sps ? "Smagorinsky SPS, C_s = " + std::to_string(c.smagorinsky) : std::string("none")) << "\n";
   if (c.inlet.type != InletType::None)
     out << "inlet           " << (c.inlet.type == InletType::Buffer ? "buffer zone" : "fixed particles") << " at x = " << c.inlet.x

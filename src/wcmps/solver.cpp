@@ -57,7 +57,8 @@ Solver::Solver(const CaseConfig& config, Particles particles)
   updateNeighbours();
   numberDensityAndPressure(0.0);  // so that the state at t = 0 carries n and p
   lastGood_ = particles_;
-  nuMax_ = config_.viscosity;
+  flow_.viscosity = config_.viscosity;
+  flow_.speed = particles_.largestFluidSpeed();
   chooseTimeStep();
 }
 
@@ -91,7 +92,7 @@ void Solver::updateNeighbours() {
 
 void Solver::predict() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Prediction)]);
-  nuMax_ = computeEffectiveViscosity(particles_, neighbours_, constants_, viscosity_, scratch_);
+  flow_.viscosity = computeEffectiveViscosity(particles_, neighbours_, constants_, viscosity_, scratch_);
   viscousAcceleration(particles_, neighbours_, constants_, viscosity_, scratch_);
   const auto count = static_cast<long>(grid_.activeCount());
   const double dt = dt_.dt, gx = config_.gravity.x(), gy = config_.gravity.y();
@@ -143,9 +144,9 @@ std::optional<Instability> Solver::correct() {
   const double maxStep = 0.5 * config_.spacing;
   const Box box = config_.domain;
   Particles& ps = particles_;
-  double accelerationMax = 0.0;
+  double accelerationMax = 0.0, speedMax = 0.0;
   long firstBad = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) reduction(max : accelerationMax) reduction(min : firstBad)
+#pragma omp parallel for schedule(static) reduction(max : accelerationMax, speedMax) reduction(min : firstBad)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
@@ -158,10 +159,12 @@ std::optional<Instability> Solver::correct() {
     accelerationMax = std::max(accelerationMax, std::sqrt(axi * axi + ayi * ayi));
     const double speed = std::sqrt(ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]);  // NaN or inf when not finite
     const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(speed);
+    if (finite) speedMax = std::max(speedMax, speed);
     if (!finite || speed > maxSpeed || speed * dt > maxStep || !box.contains(ps.x[i], ps.y[i]))
       firstBad = std::min(firstBad, il);
   }
-  accelerationMax_ = accelerationMax;
+  flow_.acceleration = accelerationMax;
+  flow_.speed = speedMax;
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
   const auto i = static_cast<std::size_t>(firstBad);
   const double speed = std::hypot(ps.u[i], ps.v[i]);
@@ -205,7 +208,7 @@ void Solver::applyBoundaries() {
 }
 
 void Solver::chooseTimeStep() {
-  dt_ = wcmps::chooseTimeStep(config_.timeControl, config_.spacing, config_.eos.c0, nuMax_, accelerationMax_);
+  dt_ = wcmps::chooseTimeStep(config_.timeControl, config_.spacing, config_.eos.c0, flow_);
 }
 
 }  // namespace wcmps

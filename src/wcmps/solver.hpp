@@ -36,7 +36,8 @@ struct SolverState {
   double time = 0.0;
   long steps = 0;
   TimeStep dt;
-  double nuMax = 0.0, accelerationMax = 0.0, runMaxDensityError = 0.0;
+  FlowMaxima flow;
+  double runMaxDensityError = 0.0;
   OpenBoundaries::State boundaries;
 };
 
@@ -100,8 +101,7 @@ class Solver {
   TimeStep dt_;
   double time_ = 0.0;
   long steps_ = 0;
-  double nuMax_ = 0.0;
-  double accelerationMax_ = 0.0;
+  FlowMaxima flow_;  // the time step's inputs, from the last step
   double maxDensityError_ = 0.0;
   double runMaxDensityError_ = 0.0;
   std::array<double, static_cast<std::size_t>(Phase::Count)> phaseSeconds_{};

@@ -12,8 +12,7 @@ SolverState Solver::saveState() {
   s.time = time_;
   s.steps = steps_;
   s.dt = dt_;
-  s.nuMax = nuMax_;
-  s.accelerationMax = accelerationMax_;
+  s.flow = flow_;
   s.runMaxDensityError = runMaxDensityError_;
   s.boundaries = boundaries_.state();
   return s;
@@ -24,8 +23,7 @@ void Solver::restoreState(SolverState s) {
   time_ = s.time;
   steps_ = s.steps;
   dt_ = s.dt;
-  nuMax_ = s.nuMax;
-  accelerationMax_ = s.accelerationMax;
+  flow_ = s.flow;
   runMaxDensityError_ = s.runMaxDensityError;
   boundaries_.restore(s.boundaries);
   scratch_.resize(particles_.size());

@@ -14,14 +14,15 @@ std::string_view boundName(TimeStepBound b) noexcept {
   return "unknown";
 }
 
-TimeStep chooseTimeStep(const TimeStepControl& control, double spacing, double c0, double nuMax,
-                        double accelerationMax) {
-  TimeStep best{control.courant * spacing / c0, TimeStepBound::Courant};
+TimeStep chooseTimeStep(const TimeStepControl& control, double spacing, double c0, const FlowMaxima& flow) {
+  const double speed = control.courantSpeed == CourantSpeed::SoundPlusFlow ? c0 + flow.speed : c0;
+  TimeStep best{control.courant * spacing / speed, TimeStepBound::Courant};
   auto consider = [&](double dt, TimeStepBound bound) {
     if (dt < best.dt) best = {dt, bound};
   };
-  if (nuMax > 0.0) consider(control.viscousFactor * spacing * spacing / nuMax, TimeStepBound::Viscous);
-  if (accelerationMax > 0.0) consider(control.accelerationFactor * std::sqrt(spacing / accelerationMax), TimeStepBound::Acceleration);
+  if (flow.viscosity > 0.0) consider(control.viscousFactor * spacing * spacing / flow.viscosity, TimeStepBound::Viscous);
+  if (flow.acceleration > 0.0)
+    consider(control.accelerationFactor * std::sqrt(spacing / flow.acceleration), TimeStepBound::Acceleration);
   consider(control.maxDt, TimeStepBound::Cap);
   return best;
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -38,6 +39,15 @@ bool hasCheckpoint(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.path().extension() == ".bin") return true;
   return false;
+}
+
+// The file name of the newest checkpoint in dir (names sort by step), or "".
+std::string newestCheckpoint(const fs::path& dir) {
+  std::string newest;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".bin") newest = std::max(newest, e.path().filename().string());
+  return newest;
 }
 
 // Starts the driver, waits until it has written a checkpoint, lets it run a
@@ -76,9 +86,10 @@ TEST(Checkpoint, KilledAndRestartedRunEndsBitForBitLikeTheUninterruptedOne) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (delay " << delay << " ms)";
   const auto r = runDriver("run '" + kCase + "' --restart '" + killed.string() + "'" + kArgs);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const std::string name = "checkpoint_000002000.bin";  // the end of the run: 0.2 s at dt = 1e-4 s
-  ASSERT_TRUE(fs::exists(whole / name));
-  ASSERT_TRUE(fs::exists(killed / name));
+  // The end of the run, named by its step (the step count follows the adaptive dt).
+  const std::string name = newestCheckpoint(whole);
+  ASSERT_FALSE(name.empty());
+  ASSERT_EQ(newestCheckpoint(killed), name);
   EXPECT_TRUE(bytes(whole / name) == bytes(killed / name)) << "killed after " << delay << " ms: final states differ";
   // The outputs line up as well: the same series and probe rows.
   EXPECT_EQ(bytes(whole / "particles.pvd"), bytes(killed / "particles.pvd"));

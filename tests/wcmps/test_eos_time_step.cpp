@@ -36,18 +36,29 @@ TEST(Sps, SmagorinskyOfSimpleShear) {
 }
 
 TEST(TimeStep, EachBoundWhenItIsTightest) {
-  TimeStepControl c;  // C = 0.2, viscous 0.125, acceleration 0.25
+  TimeStepControl c = TimeStepControl::paper();  // C = 0.2 on c0, viscous 0.125, acceleration 0.25
   c.maxDt = 1.0;
   const double dl = 0.01, c0 = 20.0;
-  auto dt = chooseTimeStep(c, dl, c0, 1e-6, 0.0);
+  auto dt = chooseTimeStep(c, dl, c0, {2.0, 1e-6, 0.0});
   EXPECT_EQ(dt.bound, TimeStepBound::Courant);
-  EXPECT_DOUBLE_EQ(dt.dt, 0.2 * dl / c0);
-  dt = chooseTimeStep(c, dl, c0, 1.0, 0.0);  // nu = 1 m^2/s: 1.25e-5 s < 1e-4 s
+  EXPECT_DOUBLE_EQ(dt.dt, 0.2 * dl / c0);  // (21): the flow speed does not enter
+  dt = chooseTimeStep(c, dl, c0, {0.0, 1.0, 0.0});  // nu = 1 m^2/s: 1.25e-5 s < 1e-4 s
   EXPECT_EQ(dt.bound, TimeStepBound::Viscous);
   EXPECT_DOUBLE_EQ(dt.dt, 0.125 * dl * dl / 1.0);
-  dt = chooseTimeStep(c, dl, c0, 1e-6, 1e5);  // 0.25 sqrt(1e-7) = 7.9e-5 s
+  dt = chooseTimeStep(c, dl, c0, {0.0, 1e-6, 1e5});  // 0.25 sqrt(1e-7) = 7.9e-5 s
   EXPECT_EQ(dt.bound, TimeStepBound::Acceleration);
   EXPECT_DOUBLE_EQ(dt.dt, 0.25 * std::sqrt(dl / 1e5));
   c.maxDt = 1e-6;
-  EXPECT_EQ(chooseTimeStep(c, dl, c0, 1e-6, 0.0).bound, TimeStepBound::Cap);
+  EXPECT_EQ(chooseTimeStep(c, dl, c0, {0.0, 1e-6, 0.0}).bound, TimeStepBound::Cap);
+}
+
+TEST(TimeStep, TheDefaultCourantBoundCountsTheFlowSpeed) {
+  TimeStepControl c;
+  ASSERT_EQ(c.courantSpeed, CourantSpeed::SoundPlusFlow);
+  const double dl = 0.01, c0 = 20.0;
+  const TimeStep still = chooseTimeStep(c, dl, c0, {0.0, 1e-6, 0.0});
+  const TimeStep moving = chooseTimeStep(c, dl, c0, {5.0, 1e-6, 0.0});
+  EXPECT_EQ(moving.bound, TimeStepBound::Courant);
+  EXPECT_DOUBLE_EQ(still.dt, c.courant * dl / c0);
+  EXPECT_DOUBLE_EQ(moving.dt, c.courant * dl / (c0 + 5.0));
 }

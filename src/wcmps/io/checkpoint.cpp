@@ -80,7 +80,7 @@ void particles(IO& io, P& ps) {
 template <class IO, class S>
 void solverState(IO& io, S& s) {
   particles(io, s.particles);
-  io.value(s.time), io.value(s.steps), io.value(s.dt), io.value(s.nuMax), io.value(s.accelerationMax),
+  io.value(s.time), io.value(s.steps), io.value(s.dt), io.value(s.flow),
       io.value(s.runMaxDensityError);
   auto& b = s.boundaries;
   io.value(b.inflow.depth), io.value(b.inflow.rows), io.value(b.inflow.heldBack), io.array(b.inflow.travelled);
