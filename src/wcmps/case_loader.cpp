@@ -39,8 +39,8 @@ void readTurbulence(TableReader t, CaseConfig& c) {
   c.sps = t.string("model", "sps", {"sps", "none"}) == "sps";
   c.smagorinsky = t.positive("smagorinsky_constant", 0.18);
   c.wallLaw.enabled = t.boolean("wall_law", false);
-  c.wallLaw.kappa = t.positive("kappa", 0.41);
-  c.wallLaw.cPlus = t.positive("c_plus", 5.2);
+  c.wallLaw.kappa = t.positive("kappa", WallLawSettings{}.kappa);
+  c.wallLaw.cPlus = t.positive("c_plus", WallLawSettings{}.cPlus);
   t.finish();
 }
 

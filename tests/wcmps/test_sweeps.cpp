@@ -98,9 +98,9 @@ TEST(Sweeps, WallLawBranchAppliesTheLogLawShearToTheFirstRow) {
   // Both layouts: wall particles on the wall line (depth 0) or dl/2 behind it.
   for (const double depth : {0.0, 0.5 * kDl}) {
     Scene s = makeScene(16, 8, 0.0, true, depth);
-    ViscositySettings law{1.0e-6, false, 0.18, {true, 0.41, 5.2}, depth};
+    ViscositySettings law{1.0e-6, false, 0.18, WallLawSettings{true, 0.41, 5.2}, depth};
     ViscositySettings plain = law;
-    plain.wallLaw.enabled = false;
+    plain.wallLaw = WallLawSettings{};  // off
     for (std::size_t i = 0; i < s.ps.size(); ++i)
       if (s.ps.isFluid(i)) s.ps.u[i] = 0.5 + 2.0 * s.ps.y[i];
     computeEffectiveViscosity(s.ps, s.list, s.k, law, s.scratch);
@@ -126,7 +126,7 @@ TEST(Sweeps, WallLawBranchAppliesTheLogLawShearToTheFirstRow) {
         (u / mid - std::log(yLine * mid / 1.0e-6) / 0.41 - 5.2 > 0.0 ? lo : hi) = mid;
       }
       const double uTau = 0.5 * (lo + hi);
-      EXPECT_NEAR(frictionVelocity(u, yLine, 1.0e-6, law.wallLaw), uTau, 1e-9 * uTau);
+      EXPECT_NEAR(law.wallLaw.frictionVelocity(u, yLine, 1.0e-6), uTau, 1e-9 * uTau);
       // Fluid neighbours' Laplacian part, plus the wall shear -u_tau^2 / dl along x.
       double fluidPart = 0.0;
       s.grid.forEachNeighbour(s.ps, i, s.ps.x[i], s.ps.y[i], s.k.reLaplacian, [&](std::size_t j, double, double, double r2) {

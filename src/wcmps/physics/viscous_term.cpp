@@ -49,7 +49,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
   const auto count = static_cast<long>(list.count());
   const double scale = 2.0 * kDimensions / (k.laplacian.lambda * k.laplacian.n0);
   const double re = k.reLaplacian, re2 = re * re, inverseRe = 1.0 / re, dl = k.spacing;
-  const bool wallLaw = s.wallLaw.enabled;
+  const bool wallLaw = s.wallLaw.enabled();
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
@@ -81,7 +81,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
       if (y > 0.0 && fromParticle < 1.5 * dl) {
         const double tx = -ny, ty = nx;
         const double ut = ui * tx + vi * ty;
-        const double uTau = frictionVelocity(std::abs(ut), y, s.molecular, s.wallLaw);
+        const double uTau = s.wallLaw.frictionVelocity(std::abs(ut), y, s.molecular);
         const double shear = -std::copysign(uTau * uTau / dl, ut);
         ax = scale * fx + shear * tx;
         ay = scale * fy + shear * ty;

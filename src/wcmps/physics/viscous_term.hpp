@@ -24,7 +24,7 @@ struct ViscositySettings {
   double molecular = 1.0e-6;
   bool sps = true;
   double smagorinsky = 0.18;
-  WallLawSettings wallLaw;
+  WallLaw wallLaw;
   double wallDepth = 0.0;  // m: how far the wall particles lie behind the wall line (layout)
 };
 

@@ -17,12 +17,13 @@ double crossing(double kappa, double cPlus) {
 }
 }  // namespace
 
-double sublayerCrossing(const WallLawSettings& s) { return crossing(s.kappa, s.cPlus); }
+WallLaw::WallLaw(const WallLawSettings& settings) : settings_(settings), crossing_(crossing(settings.kappa, settings.cPlus)) {}
 
-double frictionVelocity(double u, double y, double nu, const WallLawSettings& s) {
+double WallLaw::frictionVelocity(double u, double y, double nu) const {
   if (!(u > 0.0) || !(y > 0.0)) return 0.0;
+  const WallLawSettings& s = settings_;
   const double linear = std::sqrt(nu * u / y);  // u+ = y+
-  if (y * linear / nu <= sublayerCrossing(s)) return linear;
+  if (y * linear / nu <= crossing_) return linear;
   // g(u_tau) = u/u_tau - (1/k) ln(y u_tau / nu) - C+ falls monotonically in u_tau.
   // Above the crossing the linear law's u_tau gives g > 0 (the log law's u+ is the
   // smaller), and u_tau = u (u+ = 1) gives g < 0: the root lies between.

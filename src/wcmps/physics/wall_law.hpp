@@ -16,10 +16,23 @@ struct WallLawSettings {
   double cPlus = 5.2;
 };
 
-// y+ where u+ = y+ meets the log law.
-[[nodiscard]] double sublayerCrossing(const WallLawSettings& s);
+// The law of given settings. The sublayer crossing depends on kappa and C+ alone: it
+// is solved once, here, not per particle and step.
+class WallLaw {
+ public:
+  WallLaw() : WallLaw(WallLawSettings{}) {}
+  WallLaw(const WallLawSettings& settings);  // NOLINT(google-explicit-constructor): settings are the law
 
-// u_tau for tangential speed u >= 0 at wall distance y > 0 (bracketed root of (23)).
-[[nodiscard]] double frictionVelocity(double u, double y, double nu, const WallLawSettings& s);
+  [[nodiscard]] const WallLawSettings& settings() const noexcept { return settings_; }
+  [[nodiscard]] bool enabled() const noexcept { return settings_.enabled; }
+  // y+ where u+ = y+ meets the log law.
+  [[nodiscard]] double sublayerCrossing() const noexcept { return crossing_; }
+  // u_tau for tangential speed u >= 0 at wall distance y > 0 (bracketed root of (23)).
+  [[nodiscard]] double frictionVelocity(double u, double y, double nu) const;
+
+ private:
+  WallLawSettings settings_;
+  double crossing_;
+};
 
 }  // namespace wcmps
