@@ -1,7 +1,6 @@
 // The `wcmps` driver: run, check (and, with the scenes, geometry) a case file.
-// Exit codes: 0 ok, 1 internal error, 2 bad input (file, key, line named; nothing
-// written; or a storage pool found too small during the run, its output so far kept),
-// 3 unstable run, 4 output failure, 130 interrupted.
+// Exit codes: wcmps/exit_code.hpp (a storage pool found too small during the run is
+// bad input too, its output so far kept).
 #include "wcmps/case_loader.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
@@ -27,8 +26,7 @@ namespace po = boost::program_options;
 
 namespace {
 
-constexpr int kBadInput = 2;
-constexpr int kOutputFailure = 4;
+constexpr int kBadInput = wcmps::code(wcmps::ExitCode::BadInput);
 
 const char* kUsage =
     "usage: wcmps <command> [options]\n"
@@ -117,7 +115,7 @@ int commandRun(const std::vector<std::string>& args) {
   if (!r.failure.empty()) std::cerr << "wcmps: run stopped at t = " << r.endTime << " s: " << r.failure << '\n';
   std::cout << "wcmps: " << config.name << ": " << r.steps << " steps to t = " << r.endTime << " s in " << r.wallSeconds
             << " s (" << r.particleStepsPerSecond << " particle-steps/s); output in " << r.outDir.string() << '\n';
-  return wcmps::exitCode(r.status);
+  return wcmps::code(wcmps::exitCode(r.status));
 }
 
 // The scene's bed for the other consumers: the blockMeshDict of the VOF case, or the
@@ -171,7 +169,7 @@ int commandBench(const std::vector<std::string>& args) {
   for (long s = 0; s < steps; ++s) {
     if (auto bad = solver.step()) {
       std::cerr << "wcmps bench: unstable at step " << bad->step << ": " << bad->reason << '\n';
-      return 3;
+      return wcmps::code(wcmps::ExitCode::Unstable);
     }
     listEntries += static_cast<double>(solver.neighbourList().entries());
   }
@@ -229,9 +227,9 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const wcmps::OutputError& e) {
     std::cerr << "wcmps: output failed: " << e.what() << '\n';
-    return kOutputFailure;
+    return wcmps::code(wcmps::ExitCode::OutputFailure);
   } catch (const std::exception& e) {
     std::cerr << "wcmps: internal error: " << e.what() << '\n';
-    return 1;
+    return wcmps::code(wcmps::ExitCode::InternalError);
   }
 }

@@ -128,14 +128,14 @@ class Progress {
 
 void requestStop() noexcept { stopRequested.store(true); }
 
-int exitCode(RunStatus s) noexcept {
+ExitCode exitCode(RunStatus s) noexcept {
   switch (s) {
-    case RunStatus::Ok: return 0;
-    case RunStatus::Unstable: return 3;
-    case RunStatus::StorageExhausted: return 2;  // too small a storage.particles: bad input
-    case RunStatus::Interrupted: return 130;
+    case RunStatus::Ok: return ExitCode::Ok;
+    case RunStatus::Unstable: return ExitCode::Unstable;
+    case RunStatus::StorageExhausted: return ExitCode::BadInput;  // too small a storage.particles
+    case RunStatus::Interrupted: return ExitCode::Interrupted;
   }
-  return 1;
+  return ExitCode::InternalError;
 }
 
 std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {

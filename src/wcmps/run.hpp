@@ -1,10 +1,10 @@
 // A whole run of a case: particles laid out, the solver stepped to the end time,
-// output every interval, probes, summary.json, and the exits the driver reports:
-// 0 ok, 3 unstable (last good state on disk), 4 output failure, 5 the storage pool
-// ran out, 130 interrupted.
+// output every interval, probes, summary.json, and the run's status, which the driver
+// reports as an exit code (exit_code.hpp).
 #pragma once
 
 #include "wcmps/case.hpp"
+#include "wcmps/exit_code.hpp"
 #include "wcmps/solver.hpp"
 
 #include <filesystem>
@@ -34,7 +34,7 @@ struct RunResult {
   std::string failure;  // StorageExhausted: the message
 };
 
-[[nodiscard]] int exitCode(RunStatus s) noexcept;
+[[nodiscard]] ExitCode exitCode(RunStatus s) noexcept;
 
 // Everything `wcmps check` prints: counts by kind, dl, r_e, n0, lambda, c0, dt and its bound.
 [[nodiscard]] std::string describeResolvedCase(const CaseConfig& config, const Particles& ps);

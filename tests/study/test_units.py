@@ -12,7 +12,7 @@ from helpers import SCENE, TempDir
 from study import report
 from study.common import ROOT, read_json
 from study.comparison import flatten, lines_copy, referenced_files
-from study.runner import (RUN_JSON, _foam_generated, apply_foam_sets, cached, copy_foam_case,
+from study.runner import (MPS_RC, RUN_JSON, _foam_generated, apply_foam_sets, cached, copy_foam_case,
                           measure, parse_interfoam_log)
 from study.scenes import LEVELS, discharge_coefficient, load_scene
 from study.stability import (classify, defaults, fixed_inlet_case, map_folder, same_flow_rule,
@@ -321,6 +321,19 @@ class Measure(TempDir, unittest.TestCase):
         self.assertGreater(m["tree_rss_mb"], 80)
         self.assertGreater(m["cpu_s"], 0.25)
         self.assertGreater(m["wall_s"], 0.75)
+
+    def test_exit_codes_are_the_drivers(self):
+        """runner.MPS_RC names exactly the driver's exit codes (src/wcmps/exit_code.hpp)
+        but the internal error, which the runner reports as "failed" with the code."""
+        import re
+        text = (ROOT / "src" / "wcmps" / "exit_code.hpp").read_text()
+        body = text[text.index("enum class ExitCode"):]
+        body = body[:body.index("};")]
+        codes = {int(v): name for name, v in re.findall(r"^\s*(\w+)\s*=\s*(\d+)", body, re.M)}
+        self.assertEqual(codes.pop(1), "InternalError")
+        self.assertEqual(set(MPS_RC), set(codes))
+        for rc, name in codes.items():  # BadInput -> bad_input
+            self.assertEqual(MPS_RC[rc], re.sub(r"(?<!^)([A-Z])", r"_\1", name).lower(), rc)
 
     def test_signal_and_timeout(self):
         m = measure([sys.executable, "-c", "import os, signal; os.kill(os.getpid(), signal.SIGABRT)"],
