@@ -39,7 +39,12 @@ TEST(Driver, BadCaseFilesAreRejectedWithFileKeyAndLine) {
     const fs::path out = scratchDir("bad-" + entry.path().stem().string());
     const auto r = runDriver("run '" + entry.path().string() + "' --out '" + out.string() + "'");
     EXPECT_EQ(r.exitCode, 2) << entry.path().filename() << ":\n" << r.output;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << entry.path().filename() << ": no '" << expected << "' in\n" << r.output;
+    // Matched against the message without the file's path, which holds the file's own
+    // name (eos_not_table.toml would otherwise "say" eos whatever the message).
+    std::string message = r.output;
+    for (auto at = message.find(entry.path().string()); at != std::string::npos; at = message.find(entry.path().string()))
+      message.erase(at, entry.path().string().size());
+    EXPECT_NE(message.find(expected), std::string::npos) << entry.path().filename() << ": no '" << expected << "' in\n" << r.output;
     // file:line:column: ... (the missing-file case aside, every message is located)
     const std::regex located(std::regex_replace(entry.path().string(), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + R"(:\d+:\d+: )");
     EXPECT_TRUE(std::regex_search(r.output, located)) << entry.path().filename() << ": not located:\n" << r.output;

@@ -24,6 +24,7 @@ TableReader::TableReader(const toml::table& table, std::string file, std::string
     : table_(&table), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
 std::string TableReader::qualified(std::string_view key) const {
+  if (key.empty()) return prefix_;  // the table itself
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }
 
