@@ -78,12 +78,19 @@ int runAndSignal(const fs::path& out, int signal, int extraMilliseconds) {
 }  // namespace
 
 TEST(Checkpoint, KilledAndRestartedRunEndsBitForBitLikeTheUninterruptedOne) {
-  const fs::path whole = scratchDir("checkpoint-whole"), killed = scratchDir("checkpoint-killed");
+  const fs::path whole = scratchDir("checkpoint-whole");
+  fs::path killed;
   ASSERT_EQ(runDriver("run '" + kCase + "' --out '" + whole.string() + "'" + kArgs).exitCode, 0);
   std::mt19937 rng(std::random_device{}());
-  const int delay = std::uniform_int_distribution<int>(0, 1000)(rng);
-  const int status = runAndSignal(killed, SIGKILL, delay);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (delay " << delay << " ms)";
+  // A random moment after the first checkpoint; on a machine fast enough to finish the
+  // run first, again sooner (the last try kills at the first checkpoint itself).
+  int delay = std::uniform_int_distribution<int>(0, 1000)(rng), status = 0;
+  for (int attempt = 0; attempt < 3; ++attempt, delay /= 8) {
+    killed = scratchDir("checkpoint-killed");
+    status = runAndSignal(killed, SIGKILL, attempt == 2 ? 0 : delay);
+    if (WIFSIGNALED(status)) break;
+  }
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed, even at its first checkpoint";
   const auto r = runDriver("run '" + kCase + "' --restart '" + killed.string() + "'" + kArgs);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   // The end of the run, named by its step (the step count follows the adaptive dt).
