@@ -1,8 +1,9 @@
 # The paired-study layer (study/, scripts/study, scripts/stability, scripts/claims): the
 # runner, its cache, the comparison wrapper, the classification and the report, on tiny runs
 # (a few steps each) of the real scenes. Python unittest under the Debian interpreter
-# (/usr/bin/python3 has numpy and matplotlib). The VOF tests report "skipped" without
-# OpenFOAM (interFoam); the full studies are commands, not tests.
+# (/usr/bin/python3 has numpy and matplotlib), through run_unittest.py, which makes a module
+# whose tests all skip (the VOF tests without OpenFOAM's interFoam) "skipped" in ctest, not
+# passed; the full studies are commands, not tests.
 find_program(STUDY_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT STUDY_PYTHON)
   message(STATUS "tests/study: no /usr/bin/python3, the study tests are not added")
@@ -22,10 +23,9 @@ set(STUDY_ENV
 
 foreach(t units runner vof study accuracy executors)
   add_test(NAME study_${t}
-    COMMAND ${STUDY_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}
-            -t ${CMAKE_CURRENT_SOURCE_DIR} -p test_${t}.py -v)
+    COMMAND ${STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_unittest.py test_${t}.py)
   set_tests_properties(study_${t} PROPERTIES ENVIRONMENT "${STUDY_ENV}" LABELS study
-                       TIMEOUT 600)
+                       TIMEOUT 600 SKIP_RETURN_CODE 77)
 endforeach()
 
 # The Slurm executor on a real Slurm: a single-node cluster (scripts/slurm-local: munged,
@@ -33,7 +33,6 @@ endforeach()
 # stops itself. Needs root and scripts/deps' slurm-wlm, slurmdbd, munge and mariadb-server;
 # reports "skipped" without them, fails instead under STUDY_SLURM_REQUIRED=1 (.ci/run).
 add_test(NAME study_slurm
-  COMMAND ${STUDY_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}
-          -t ${CMAKE_CURRENT_SOURCE_DIR} -p test_slurm.py -v)
+  COMMAND ${STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_unittest.py test_slurm.py)
 set_tests_properties(study_slurm PROPERTIES ENVIRONMENT "${STUDY_ENV}" LABELS "study;slurm"
-                     TIMEOUT 900)
+                     TIMEOUT 900 SKIP_RETURN_CODE 77)
