@@ -5,6 +5,7 @@
 // a directory is the one a restart takes.
 #pragma once
 
+#include "wcmps/io/output_schedule.hpp"
 #include "wcmps/solver.hpp"
 
 #include <cstdint>
@@ -16,12 +17,7 @@
 
 namespace wcmps {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
-
-struct OutputSchedule {
-  double nextOutput = 0.0, nextProbe = 0.0, nextCheckpoint = 0.0;
-  std::vector<std::pair<double, std::string>> series;  // the .pvd entries so far
-};
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the flow's largest speed joined the step state
 
 struct Checkpoint {
   std::uint64_t caseHash = 0;
