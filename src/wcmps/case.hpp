@@ -3,7 +3,7 @@
 #pragma once
 
 #include "wcmps/geometry/bed_curve.hpp"
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 #include "wcmps/physics/eos.hpp"
 #include "wcmps/physics/wall_law.hpp"
 #include "wcmps/time_step.hpp"

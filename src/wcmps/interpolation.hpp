@@ -6,7 +6,7 @@
 // wall is not dragged to zero by the walls.
 #pragma once
 
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 #include "wcmps/particles.hpp"
 
 namespace wcmps {

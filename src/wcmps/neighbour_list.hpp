@@ -15,7 +15,7 @@
 // storage particles are not in the grid at all.
 #pragma once
 
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 #include "wcmps/particles.hpp"
 
 #include <cstdint>

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "wcmps/kernel.hpp"
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 
 namespace wcmps {
 

@@ -32,17 +32,6 @@ class PhaseTimer {
 };
 }  // namespace
 
-OperatorConstants operatorConstants(const CaseConfig& c) {
-  OperatorConstants k;
-  k.spacing = c.spacing;
-  k.reDensity = c.reDensityMetres();
-  k.reLaplacian = c.reLaplacianMetres();
-  k.density = latticeConstants(c.spacing, k.reDensity);
-  k.laplacian = latticeConstants(c.spacing, k.reLaplacian);
-  k.solidWeight = 1.0 / c.wallSubdivision;
-  return k;
-}
-
 Solver::Solver(const CaseConfig& config, Particles particles)
     : config_(config),
       particles_(std::move(particles)),

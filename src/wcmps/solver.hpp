@@ -8,10 +8,13 @@
 #include "wcmps/boundaries/open_boundaries.hpp"
 #include "wcmps/case.hpp"
 #include "wcmps/neighbour_list.hpp"
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 #include "wcmps/particles.hpp"
 #include "wcmps/physics/viscous_term.hpp"
-#include "wcmps/sweep_context.hpp"
+#include "wcmps/neighbour_grid.hpp"
+#include "wcmps/operator_constants.hpp"
+#include "wcmps/scratch.hpp"
+#include "wcmps/sweep_options.hpp"
 #include "wcmps/time_step.hpp"
 #include "wcmps/wall_distance.hpp"
 
@@ -106,8 +109,5 @@ class Solver {
   double runMaxDensityError_ = 0.0;
   std::array<double, static_cast<std::size_t>(Phase::Count)> phaseSeconds_{};
 };
-
-// The operator constants of a case (n0, lambda on the initial lattice, eq. 12).
-[[nodiscard]] OperatorConstants operatorConstants(const CaseConfig& config);
 
 }  // namespace wcmps

@@ -3,7 +3,7 @@
 // of a quadratic field are exact (method §2); on a jittered lattice they stay within
 // the stated tolerances.
 #include "wcmps/lattice_constants.hpp"
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 #include "wcmps/operators.hpp"
 
 #include <gtest/gtest.h>

@@ -12,7 +12,10 @@
 
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/particles.hpp"
-#include "wcmps/sweep_context.hpp"
+#include "wcmps/neighbour_grid.hpp"
+#include "wcmps/operator_constants.hpp"
+#include "wcmps/scratch.hpp"
+#include "wcmps/sweep_options.hpp"
 
 namespace wcmps {
 

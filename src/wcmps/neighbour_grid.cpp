@@ -1,4 +1,4 @@
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,6 +1,6 @@
 // The cell-linked list against a brute-force search on random particles: the same
 // neighbour sets, and a stable, reproducible sort.
-#include "wcmps/neighbours.hpp"
+#include "wcmps/neighbour_grid.hpp"
 
 #include <gtest/gtest.h>
 

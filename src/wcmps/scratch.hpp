@@ -1,0 +1,27 @@
+// The per-step scratch arrays the sweeps write into.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace wcmps {
+
+// Per-step scratch arrays, sized once, reused every step.
+struct Scratch {
+  std::vector<double> ax, ay;  // prediction: viscous + gravity acceleration
+  std::vector<double> px, py;  // correction: pressure acceleration
+  std::vector<double> nuEff;   // molecular + eddy viscosity, m^2/s
+  std::vector<double> shiftX, shiftY;  // particle shifting, m
+  std::vector<double> shiftU, shiftV;  // its velocity correction, m/s
+  std::vector<double> pOld;            // density = "continuity": pressures at the start of the step
+  [[nodiscard]] std::size_t bytes() const noexcept {
+    std::size_t total = 0;
+    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld}) total += a->capacity() * sizeof(double);
+    return total;
+  }
+  void resize(std::size_t n) {
+    for (auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV}) a->resize(n);  // pOld: by assignment, when used
+  }
+};
+
+}  // namespace wcmps
