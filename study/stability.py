@@ -23,14 +23,14 @@ import argparse
 import math
 import re
 import sys
+import subprocess
 import time
-import tomllib
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
 from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, results_root, sets_tag,
-                     variant_folder, write_json, write_text)
+                     variant_folder, wcmps_exe, write_json, write_text)
 from .comparison import compare, curve_values
 from . import executors
 from .runner import Context, RunSpec, run_many
@@ -95,13 +95,25 @@ def sweeps_for(scene, methods=("mps", "vof")):
     return out
 
 
-def defaults(scene):
-    """The case's own values of the swept parameters (what 'default' means in the map)."""
-    with open(scene.mps_case, "rb") as f:
-        case = tomllib.load(f)
-    d = {"C": case.get("time", {}).get("courant", 0.2), "ratio": case.get("eos", {}).get("ratio", 10.0),
-         "beta": case.get("mps", {}).get("beta", 0.97), "inlet": scene.inlet.get("type", "none"),
-         "level": "medium"}
+def resolved_mps(case_file, sets=None, exe=None):
+    """C, c0/U_max and β as the solver resolves the case (with `sets`): `wcmps check`'s
+    printout, so that a default the case leaves out is the loader's, not a copy of it."""
+    cmd = [str(exe or wcmps_exe()), "check", str(case_file)]
+    for k, v in (sets or {}).items():
+        cmd += ["--set", f"{k}={v}"]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    c = re.search(r"\(Courant ([0-9.eE+-]+)", out)
+    ratio = re.search(r"x ratio ([0-9.eE+-]+)\)", out)
+    beta = re.search(r"^beta\s+([0-9.eE+-]+)", out, re.M)
+    if not (c and beta):
+        raise RuntimeError(f"{case_file}: no Courant number or beta in `wcmps check`'s output:\n{out}")
+    return {"C": float(c.group(1)), "ratio": float(ratio.group(1)) if ratio else None, "beta": float(beta.group(1))}
+
+
+def defaults(scene, sets=None, exe=None):
+    """The case's own values of the swept parameters (what 'default' means in the map),
+    as the solver resolves them with the map's --set overrides."""
+    d = dict(resolved_mps(scene.mps_case, sets, exe), inlet=scene.inlet.get("type", "none"), level="medium")
     vof = {"maxCo": 0.5, "nAlpha": 1, "level": "medium", "dtMax": 0.01}
     if scene.has_foam():
         cd = (scene.foam_case / "system" / "controlDict").read_text()
@@ -288,7 +300,7 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
     results = Path(results or results_root()) / scene.name
     out = results / map_folder(mps_sets, variant)
     ctx = ctx or Context().snapshot(results.parent / ".bin")
-    dflt = defaults(scene)
+    dflt = defaults(scene, mps_sets, ctx.wcmps)
     sweeps = [s for s in sweeps_for(scene, methods) if not only or s.name in only]
     specs, points = {}, []
     for sw in sweeps:

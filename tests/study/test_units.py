@@ -189,14 +189,17 @@ class Classification(unittest.TestCase):
 
     def test_default_points_are_one_run(self):
         d = defaults(self.scene)
-        a = spec_for(self.scene, "mps", {"C": 0.2, "ratio": 10.0, "level": "coarse"}, d["mps"], None, 1, None)
+        # the solver's own defaults (wcmps check), not copies of them
+        self.assertEqual((d["mps"]["C"], d["mps"]["ratio"], d["mps"]["beta"]), (0.5, 10.0, 0.97))
+        self.assertEqual(defaults(self.scene, {"mps.scheme": '"paper"'})["mps"]["C"], 0.2)
+        a = spec_for(self.scene, "mps", {"C": 0.5, "ratio": 10.0, "level": "coarse"}, d["mps"], None, 1, None)
         b = spec_for(self.scene, "mps", {"beta": 0.97, "level": "coarse"}, d["mps"], None, 1, None)
         self.assertEqual(a.name, "mps_coarse")
         self.assertEqual(a.name, b.name)
         self.assertEqual(a.sets, b.sets)
-        c = spec_for(self.scene, "mps", {"C": 0.5, "ratio": 3, "level": "coarse"}, d["mps"], None, 1, None)
-        self.assertEqual(c.name, "mps_coarse_C0.5_ratio3")
-        self.assertEqual(c.sets, {"time.courant": "0.5", "eos.ratio": "3.0"})
+        c = spec_for(self.scene, "mps", {"C": 0.2, "ratio": 3, "level": "coarse"}, d["mps"], None, 1, None)
+        self.assertEqual(c.name, "mps_coarse_C0.2_ratio3")
+        self.assertEqual(c.sets, {"time.courant": "0.2", "eos.ratio": "3.0"})
         v = spec_for(self.scene, "vof", {"maxCo": 2, "nAlpha": 4, "level": "coarse"}, d["vof"], None, 1, None)
         self.assertEqual(v.sets, {"maxCo": "2.0", "nAlphaSubCycles": "4"})
 
@@ -204,9 +207,9 @@ class Classification(unittest.TestCase):
         # --set: on every MPS run (own folders, hashed as the accuracy battery's), never on VOF
         d = defaults(self.scene)
         sets = {"mps.pressure_gradient": '"conservative"'}
-        a = spec_for(self.scene, "mps", {"C": 0.5, "level": "coarse"}, d["mps"], None, 1, None, sets)
-        self.assertEqual(a.sets, {"mps.pressure_gradient": '"conservative"', "time.courant": "0.5"})
-        self.assertRegex(a.name, r"^mps_coarse_C0\.5_s[0-9a-f]{8}$")
+        a = spec_for(self.scene, "mps", {"C": 0.2, "level": "coarse"}, d["mps"], None, 1, None, sets)
+        self.assertEqual(a.sets, {"mps.pressure_gradient": '"conservative"', "time.courant": "0.2"})
+        self.assertRegex(a.name, r"^mps_coarse_C0\.2_s[0-9a-f]{8}$")
         base = spec_for(self.scene, "mps", {"level": "coarse"}, d["mps"], None, 1, None, sets)
         self.assertNotEqual(base.name, "mps_coarse")
         v = spec_for(self.scene, "vof", {"maxCo": 2, "level": "coarse"}, d["vof"], None, 1, None, sets)
