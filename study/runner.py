@@ -31,7 +31,7 @@ from .scenes import FOAM_LEVELS, LEVELS, Scene
 RUN_JSON = "run.json"
 FORMAT = 1     # bump when run.json's meaning changes: every cached run is redone
 
-# wcmps exit codes (README "The driver")
+# wcmps exit codes (src/wcmps/exit_code.hpp; test_units holds this table to it)
 MPS_RC = {0: "ok", 2: "bad_input", 3: "unstable", 4: "output_failure", 130: "interrupted"}
 
 _live = set()          # Popen objects of running children (killed on interrupt)
