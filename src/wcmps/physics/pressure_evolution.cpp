@@ -22,7 +22,8 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       if (!ps.isFluid(i)) continue;
       const double ui = ps.u[i], vi = ps.v[i], pi = pOld[i];
       double divergence = 0.0, laplacian = 0.0;
-      list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+      // init-captures for clang (sweep_options.hpp)
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, rho0 = rho0, gx = gx, gy = gy](std::size_t j, double dx, double dy, double r2) {
         const Kind kj = ps.kind[j];
         if (kj == Kind::Storage) return;
         double w = kernelWeightInside(r2, inverseRe);

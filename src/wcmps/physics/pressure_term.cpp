@@ -29,7 +29,8 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
       const Kind ki = ps.kind[i];
       if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
       double n = 0.0, mx = 0.0, my = 0.0;
-      list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+      // init-captures for clang (sweep_options.hpp)
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
         double w = kernelWeightInside(r2, inverseRe);
         if constexpr (weighted) w *= k.weightOf(ps.kind[j]);
         n += w;
@@ -70,7 +71,8 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       double pMin = ps.p[i];
       double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
       double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
-      list.forEachWithin(ps, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+      // init-captures for clang (sweep_options.hpp)
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
         if (ps.kind[j] == Kind::Dummy) return;
         double e;
         if constexpr (conservative) {

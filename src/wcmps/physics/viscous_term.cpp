@@ -24,7 +24,8 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
         const auto ii = static_cast<std::size_t>(i);
         const double ui = ps.u[ii], vi = ps.v[ii];
         VelocityGradient g;
-        list.forEachWithin(ps, ii, re2, [&](std::size_t j, double dx, double dy, double r2) {
+        // init-captures for clang (sweep_options.hpp)
+        list.forEachWithin(ps, ii, re2, [&, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
           double f = kernelWeightInside(r2, inverseRe) / r2;
           if constexpr (weighted) f *= k.weightOf(ps.kind[j]);
           const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
