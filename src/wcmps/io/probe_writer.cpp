@@ -24,12 +24,14 @@ ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<Pr
   for (const auto& g : gauges_) header += "," + g.name + ".eta";
   std::vector<std::string> kept;
   if (resumeAfter >= 0.0) {
-    // A restart keeps what was sampled up to its checkpoint; later rows are redone.
+    // A restart keeps what was sampled up to its checkpoint; later rows are redone. The
+    // times are printed to 10 digits: a row of the checkpoint's own step may read up to
+    // 5e-11 relative past it (the next row is a whole step later).
     std::ifstream old(file);
     std::string line;
     if (std::getline(old, line) && line == header)
       while (std::getline(old, line))
-        if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= resumeAfter * (1.0 + 1e-12)) kept.push_back(line);
+        if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= resumeAfter * (1.0 + 1e-9)) kept.push_back(line);
   }
   out_.open(file, std::ios::trunc);
   if (!out_) throw OutputError(file.string() + ": cannot create the probe file");
