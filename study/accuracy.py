@@ -81,13 +81,13 @@ BATTERY = [
 # the std of the particle pressures are not those of 5 aliased samples.
 BATTERY_SETS = {"hydrostatic": {"time.output_interval": "0.025"}}
 
-# CPU seconds of the medium level, one thread, on this project's 2-core machine (measured
-# 2026-12-16 on commit 5ae18df's solver with other work beside it; ogee60 from the issue's
-# 25-30 min; curved beds from their coarse runs x 8), for the budget's estimates only;
-# another level costs (Δl_medium/Δl)^3 as much (2D, Δt ∝ Δl).
-MEDIUM_CPU_S = {"hydrostatic": 15.0, "damBreak": 115.0, "ogee45_H100": 73.0, "ogee45_Hd": 74.0,
-                "ogee60_H100": 1650.0, "ogee60_Hd": 1650.0, "curvedBed_q1115": 180.0,
-                "curvedBed_q0375": 140.0}
+# CPU seconds of the medium level, one thread, on this project's 2-core machine (the battery
+# of 2026-12-18 on solver 13dc90b, the default time step C 0.5 on c0 + |u|max, two runs side by
+# side; the dam break to 0.9 s), for the budget's estimates only; another level costs
+# (Δl_medium/Δl)^3 as much (2D, Δt ∝ Δl). The paper's scheme (C 0.2 on c0) takes about 2.3x.
+MEDIUM_CPU_S = {"hydrostatic": 8.0, "damBreak": 40.0, "ogee45_H100": 36.0, "ogee45_Hd": 33.0,
+                "ogee60_H100": 490.0, "ogee60_Hd": 510.0, "curvedBed_q1115": 70.0,
+                "curvedBed_q0375": 53.0}
 
 
 def estimated_cpu_s(scene, level):
