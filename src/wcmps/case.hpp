@@ -5,6 +5,7 @@
 #include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/physics/eos.hpp"
+#include "wcmps/physics/pressure_gradient_form.hpp"
 #include "wcmps/physics/wall_law.hpp"
 #include "wcmps/time_step.hpp"
 
@@ -16,13 +17,6 @@
 #include <vector>
 
 namespace wcmps {
-
-enum class PressureGradientForm {
-  Minimum,     // Koshizuka & Oka: phi_i replaced by min_j phi_j, always repulsive
-  Difference,  // plain eq. (9)
-  Symmetric,   // p_i + p_j in place of p_j - p_i: pairwise antisymmetric, conserves momentum
-  Conservative,  // p_i + p_j with the kernel's slope -W'(r) for W/r: conserves energy too
-};
 
 // Where the particles sit relative to the geometry (method §4, solid walls).
 //  Geometry: each particle stands for a dl x dl cell, so the walls are cells too: the

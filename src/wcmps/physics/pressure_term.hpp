@@ -27,7 +27,8 @@
 // surface at 0.87 with the pairwise wall force, 1.02 and 1.02 with the normal one.
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/physics/eos.hpp"
+#include "wcmps/physics/pressure_gradient_form.hpp"
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/operator_constants.hpp"
