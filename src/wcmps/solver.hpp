@@ -11,10 +11,8 @@
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/particles.hpp"
 #include "wcmps/physics/viscous_term.hpp"
-#include "wcmps/neighbour_grid.hpp"
 #include "wcmps/operator_constants.hpp"
 #include "wcmps/scratch.hpp"
-#include "wcmps/sweep_options.hpp"
 #include "wcmps/time_step.hpp"
 #include "wcmps/wall_distance.hpp"
 

@@ -21,7 +21,6 @@
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/operator_constants.hpp"
 #include "wcmps/scratch.hpp"
-#include "wcmps/sweep_options.hpp"
 
 namespace wcmps {
 

@@ -2,6 +2,7 @@
 
 #include "wcmps/kernel.hpp"
 #include "wcmps/operators.hpp"
+#include "wcmps/sweep_options.hpp"
 
 namespace wcmps {
 

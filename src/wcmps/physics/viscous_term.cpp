@@ -3,6 +3,7 @@
 #include "wcmps/kernel.hpp"
 #include "wcmps/operators.hpp"
 #include "wcmps/physics/sps.hpp"
+#include "wcmps/sweep_options.hpp"
 
 #include <algorithm>
 #include <cmath>
