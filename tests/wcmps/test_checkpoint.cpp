@@ -3,10 +3,10 @@
 // cleanly with a checkpoint; a checkpoint of another case, or a damaged one, is
 // refused with a clear message.
 #include "test_support.hpp"
+#include "wcmps/io/checkpoint.hpp"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -39,15 +39,6 @@ bool hasCheckpoint(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.path().extension() == ".bin") return true;
   return false;
-}
-
-// The file name of the newest checkpoint in dir (names sort by step), or "".
-std::string newestCheckpoint(const fs::path& dir) {
-  std::string newest;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".bin") newest = std::max(newest, e.path().filename().string());
-  return newest;
 }
 
 // Starts the driver, waits until it has written a checkpoint, lets it run a
@@ -93,10 +84,10 @@ TEST(Checkpoint, KilledAndRestartedRunEndsBitForBitLikeTheUninterruptedOne) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed, even at its first checkpoint";
   const auto r = runDriver("run '" + kCase + "' --restart '" + killed.string() + "'" + kArgs);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  // The end of the run, named by its step (the step count follows the adaptive dt).
-  const std::string name = newestCheckpoint(whole);
-  ASSERT_FALSE(name.empty());
-  ASSERT_EQ(newestCheckpoint(killed), name);
+  // The end of the run, named by its step (the step count follows the adaptive dt): the
+  // checkpoint a restart of each would take.
+  const fs::path name = wcmps::newestCheckpoint(whole).first.filename();
+  ASSERT_EQ(wcmps::newestCheckpoint(killed).first.filename(), name);
   EXPECT_TRUE(bytes(whole / name) == bytes(killed / name)) << "killed after " << delay << " ms: final states differ";
   // The outputs line up as well: the same series and probe rows.
   EXPECT_EQ(bytes(whole / "particles.pvd"), bytes(killed / "particles.pvd"));

@@ -6,8 +6,21 @@
 #include <string>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace wcmps {
+
+namespace {
+constexpr int kDigits = 10;  // significant digits of every value in probes.csv
+
+// A time as the file prints it.
+std::string printedTime(double time) {
+  std::ostringstream s;
+  s.precision(kDigits);
+  s << time;
+  return s.str();
+}
+}  // namespace
 
 double surfaceElevation(const Particles& ps, double x, double spacing) {
   double top = -INFINITY;
@@ -25,17 +38,19 @@ ProbeWriter::ProbeWriter(const std::filesystem::path& file, const std::vector<Pr
   std::vector<std::string> kept;
   if (resumeAfter >= 0.0) {
     // A restart keeps what was sampled up to its checkpoint; later rows are redone. The
-    // times are printed to 10 digits: a row of the checkpoint's own step may read up to
-    // 5e-11 relative past it (the next row is a whole step later).
+    // rows' times are printed rounded (kDigits), so they are held to the checkpoint's
+    // time rounded the same way: a row of the checkpoint's own step reads as that, the next
+    // row is a whole step later.
+    const double cut = std::stod(printedTime(resumeAfter));
     std::ifstream old(file);
     std::string line;
     if (std::getline(old, line) && line == header)
       while (std::getline(old, line))
-        if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= resumeAfter * (1.0 + 1e-9)) kept.push_back(line);
+        if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= cut) kept.push_back(line);
   }
   out_.open(file, std::ios::trunc);
   if (!out_) throw OutputError(file.string() + ": cannot create the probe file");
-  out_.precision(10);
+  out_.precision(kDigits);
   out_ << header << '\n';
   for (const auto& line : kept) out_ << line << '\n';
 }
