@@ -18,6 +18,7 @@ void readBed(TableReader t, CaseConfig& c) {
       geometry::WesOgeeParams p{};
       p.designHead = t.positive("design_head");
       p.weirHeight = t.positive("weir_height");
+      p.upstreamHeight = t.positive("upstream_height", p.weirHeight);
       p.chuteAngleDeg = t.openInterval("chute_angle", 0.0, 90.0);
       p.upstreamLength = t.positive("upstream_length");
       p.downstreamLength = t.positive("downstream_length");

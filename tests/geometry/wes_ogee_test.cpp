@@ -137,6 +137,31 @@ TEST(WesOgee, RejectsPartsThatDoNotFit) {
   p = test::ogee45();
   p.chuteAngleDeg = 90.0;
   EXPECT_THROW(WesOgee{p}, std::invalid_argument);
+  p = test::ogee45();
+  p.upstreamHeight = 0.006;  // above the face top, 0.136 H_d = 0.0068 m below the apex
+  EXPECT_THROW(WesOgee{p}, std::invalid_argument);
+}
+
+// A lean approach: the upstream floor at P < H_p moves only the floor and the face foot;
+// the crest, the chute and the apron are those of the full weir.
+TEST(WesOgee, ShallowApproachMovesOnlyTheUpstreamFloor) {
+  const WesOgee full(test::ogee60());
+  auto p = test::ogee60();
+  p.upstreamHeight = 0.1;
+  const WesOgee lean(p);
+  EXPECT_DOUBLE_EQ(lean.upstreamHeight(), 0.1);
+  EXPECT_DOUBLE_EQ(full.upstreamHeight(), p.weirHeight);
+  EXPECT_NEAR(lean.joint(J::kFloorStart).y(), -0.1, 1e-15);
+  EXPECT_NEAR(lean.joint(J::kFaceFoot).y(), -0.1, 1e-15);
+  EXPECT_NEAR(lean.joint(J::kFaceFoot).x(), full.joint(J::kFaceFoot).x(), 1e-15);
+  for (std::size_t j : {J::kFaceTop, J::kR3R2, J::kR2R1, J::kApex, J::kTangent, J::kToe, J::kApronEnd})
+    EXPECT_LT((lean.joint(j) - full.joint(j)).norm(), 1e-15) << "joint " << j;
+  for (double x : {-0.01, 0.0, 0.05, 0.2, 0.5}) EXPECT_DOUBLE_EQ(lean.bedHeight(x), full.bedHeight(x)) << x;
+  EXPECT_NEAR(lean.bedHeight(-0.3), -0.1, 1e-15);
+  // the VOF layout follows: its floor vertices are the moved joints
+  const BlockLayout layout = lean.blockLayout(0.15, 0.005, 0.001);
+  EXPECT_NEAR(layout.vertices[0].y(), -0.1, 1e-15);
+  EXPECT_NEAR(layout.vertices[1].y(), -0.1, 1e-15);
 }
 
 TEST(WesOgee, BedHeightOutsideTheBedThrows) {

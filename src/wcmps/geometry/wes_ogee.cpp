@@ -48,12 +48,15 @@ WesOgee::WesOgee(const WesOgeeParams& params) : params_(params) {
   if (!(hp > -t.y())) throw std::invalid_argument("WesOgee: weir height must exceed the depth of the tangent point");
   if (!(params.upstreamLength > -faceTop.x()))
     throw std::invalid_argument("WesOgee: upstream length must reach beyond the upstream face");
+  const double pu = upstreamHeight();
+  if (!(pu > -faceTop.y()))
+    throw std::invalid_argument("WesOgee: upstream height must reach below the top of the upstream face");
   const Vec2 toe(t.x() + (hp + t.y()) / chuteSlope_, -hp);
   if (!(params.downstreamLength > toe.x())) throw std::invalid_argument("WesOgee: downstream length must reach beyond the toe");
 
   std::vector<std::unique_ptr<BedPiece>> pieces;
-  pieces.push_back(std::make_unique<LinePiece>(Vec2(-params.upstreamLength, -hp), Vec2(faceTop.x(), -hp)));
-  pieces.push_back(std::make_unique<LinePiece>(Vec2(faceTop.x(), -hp), faceTop));
+  pieces.push_back(std::make_unique<LinePiece>(Vec2(-params.upstreamLength, -pu), Vec2(faceTop.x(), -pu)));
+  pieces.push_back(std::make_unique<LinePiece>(Vec2(faceTop.x(), -pu), faceTop));
   pieces.push_back(std::make_unique<ArcPiece>(c3, kR3 * hd, pi, polarAngle(p2 - c3)));
   pieces.push_back(std::make_unique<ArcPiece>(c2, kR2 * hd, polarAngle(p2 - c2), polarAngle(p1 - c2)));
   pieces.push_back(std::make_unique<ArcPiece>(c1, kR1 * hd, polarAngle(p1 - c1), 0.5 * pi));

@@ -4,8 +4,8 @@
 // here y = -0.5 H_d (x/H_d)^1.85.
 //
 // From upstream to downstream (joint indices in brackets):
-//   [0] (-L_u, -H_p)  upstream floor, horizontal
-//   [1] (x_f, -H_p)   foot of the vertical upstream face, x_f = -0.2818 H_d: a genuine
+//   [0] (-L_u, -P)    upstream floor, horizontal (P = H_p unless the approach is shallower)
+//   [1] (x_f, -P)     foot of the vertical upstream face, x_f = -0.2818 H_d: a genuine
 //                     90 degree corner
 //   [2] (x_f, y_f)    top of the face, where the R3 = 0.04 H_d arc leaves it tangentially
 //   [3]               R3 -> R2 = 0.20 H_d at x = -0.276 H_d
@@ -33,10 +33,14 @@ namespace wcmps::geometry {
 
 struct WesOgeeParams {
   double designHead;        // H_d (m)
-  double weirHeight;        // H_p (m): crest apex above the upstream floor and the apron
+  double weirHeight;        // H_p (m): crest apex above the apron (and the upstream floor)
   double chuteAngleDeg;     // chute angle below the horizontal: 45 (slope 1:1) or 60 (1.73:1)
   double upstreamLength;    // L_u (m), from the apex to the inlet
   double downstreamLength;  // L_d (m), from the apex to the outlet
+  // P (m): crest apex above the upstream floor; 0 = H_p. A lean scene's approach may be
+  // shallower than the chute's drop: above P/H_d = 1.33 the WES coefficient no longer
+  // depends on P (USACE HDC 111-3), so the pool below that depth is water nothing scores.
+  double upstreamHeight = 0.0;
 };
 
 class WesOgee final : public BedCurve {
@@ -44,12 +48,16 @@ class WesOgee final : public BedCurve {
   enum Joint : std::size_t { kFloorStart, kFaceFoot, kFaceTop, kR3R2, kR2R1, kApex, kTangent, kToe, kApronEnd };
 
   // Throws std::invalid_argument when the parts do not fit: the chute must reach below
-  // the tangent point (H_p > -y_t), the floor must start upstream of the face and the
-  // apron end downstream of the toe.
+  // the tangent point (H_p > -y_t), the upstream floor below the top of the vertical face (P > 0.136 H_d),
+  // the floor must start upstream of the face and the apron end downstream of the toe.
   explicit WesOgee(const WesOgeeParams& params);
 
   [[nodiscard]] const WesOgeeParams& params() const { return params_; }
   [[nodiscard]] double chuteSlope() const { return chuteSlope_; }  // tan(chute angle), > 0
+  // P: the crest apex above the upstream floor (H_p unless set shallower).
+  [[nodiscard]] double upstreamHeight() const {
+    return params_.upstreamHeight > 0.0 ? params_.upstreamHeight : params_.weirHeight;
+  }
 
   // The exact tangent point: 0.925 (x_t/H_d)^0.85 = tan(angle), so
   // x_t = H_d (tan(angle) / 0.925)^(1/0.85), y_t = -0.5 H_d (x_t/H_d)^1.85.
