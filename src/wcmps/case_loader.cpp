@@ -28,83 +28,88 @@ void readParticles(TableReader t, CaseConfig& c) {
   t.finish();
 }
 
+// The defaults of the keys below are CaseConfig's own (case.hpp), read back here.
+const CaseConfig kDefaults{};
+
+// A key whose value is one of `names` (in the order the error message lists them);
+// absent, the name of `fallback`.
+template <class E>
+E choice(TableReader& t, std::string_view key, E fallback, std::initializer_list<std::pair<const char*, E>> names) {
+  std::vector<std::string> allowed;
+  std::string fallbackName;
+  for (const auto& [name, value] : names) {
+    allowed.emplace_back(name);
+    if (value == fallback) fallbackName = name;
+  }
+  const std::string got = t.string(key, fallbackName, allowed);
+  for (const auto& [name, value] : names)
+    if (got == name) return value;
+  return fallback;  // not reached: string() accepts only the allowed names
+}
+
 void readPhysics(TableReader t, CaseConfig& c) {
-  c.density = t.positive("density", 1000.0);
-  c.viscosity = t.positive("viscosity", 1.0e-6);
-  c.gravity = t.vec2("gravity", Vec2(0.0, -9.81));
+  c.density = t.positive("density", kDefaults.density);
+  c.viscosity = t.positive("viscosity", kDefaults.viscosity);
+  c.gravity = t.vec2("gravity", kDefaults.gravity);
   t.finish();
 }
 
 void readTurbulence(TableReader t, CaseConfig& c) {
-  c.sps = t.string("model", "sps", {"sps", "none"}) == "sps";
-  c.smagorinsky = t.positive("smagorinsky_constant", 0.18);
-  c.wallLaw.enabled = t.boolean("wall_law", false);
-  c.wallLaw.kappa = t.positive("kappa", WallLawSettings{}.kappa);
-  c.wallLaw.cPlus = t.positive("c_plus", WallLawSettings{}.cPlus);
+  c.sps = choice(t, "model", kDefaults.sps, {{"sps", true}, {"none", false}});
+  c.smagorinsky = t.positive("smagorinsky_constant", kDefaults.smagorinsky);
+  c.wallLaw.enabled = t.boolean("wall_law", kDefaults.wallLaw.enabled);
+  c.wallLaw.kappa = t.positive("kappa", kDefaults.wallLaw.kappa);
+  c.wallLaw.cPlus = t.positive("c_plus", kDefaults.wallLaw.cPlus);
   t.finish();
 }
 
 void readMps(TableReader t, CaseConfig& c) {
-  c.reDensity = t.number("re_number_density", 2.1);
-  c.reLaplacian = t.number("re_laplacian", 3.1);
+  c.reDensity = t.number("re_number_density", kDefaults.reDensity);
+  c.reLaplacian = t.number("re_laplacian", kDefaults.reLaplacian);
   for (auto [key, value] : {std::pair{"re_number_density", c.reDensity}, std::pair{"re_laplacian", c.reLaplacian}}) {
     if (!(value > 1.0)) t.fail(key, "r_e is in particle spacings and must exceed 1 (r_e > dl)");
     if (value > 10.0) t.fail(key, "r_e above 10 spacings is not a sensible MPS radius");
   }
-  c.beta = t.openInterval("beta", 0.0, 1.0, 0.97);
+  c.beta = t.openInterval("beta", 0.0, 1.0, kDefaults.beta);
   // The scheme is a preset: it chooses the defaults of the keys below, each of which
   // may still be set on its own.
-  c.scheme = t.string("scheme", "default", {"default", "paper"}) == "paper" ? Scheme::Paper : Scheme::Default;
+  c.scheme = choice(t, "scheme", kDefaults.scheme, {{"default", Scheme::Default}, {"paper", Scheme::Paper}});
+  // The paper's preset: its wall particles on the bed line and the symmetric gradient.
   const bool paper = c.scheme == Scheme::Paper;
-  c.wallLayout = t.string("wall_layout", paper ? "bed_line" : "geometry", {"geometry", "bed_line"}) == "bed_line"
-                     ? WallLayout::BedLine
-                     : WallLayout::Geometry;
-  // "eos" in both presets: "extrapolated" is better on every flowing scene of the accuracy
-  // battery at the case files' spacing but makes the still tank's pressure 3-5 x noisier
-  // (README, "The WC-MPS scheme").
-  c.wallPressure = t.string("wall_pressure", "eos", {"eos", "extrapolated"}) == "extrapolated"
-                       ? WallPressure::Extrapolated
-                       : WallPressure::Eos;
-  // "conservative" in the default preset: on the accuracy battery it raises C on every ogee
-  // by 0.1-0.2, brings both curved beds within 2 % at the case files' spacing and the still
-  // tank's pressure within 0.4 % of the weight of the water above (the symmetric form: 1.2-2.2 %
-  // below it; README, "The WC-MPS scheme"). The paper's scheme keeps the symmetric form.
-  const std::string form = t.string("pressure_gradient", paper ? "symmetric" : "conservative",
-                                    {"symmetric", "min", "difference", "conservative"});
-  c.gradientForm = form == "min"            ? PressureGradientForm::Minimum
-                   : form == "symmetric"    ? PressureGradientForm::Symmetric
-                   : form == "conservative" ? PressureGradientForm::Conservative
-                                            : PressureGradientForm::Difference;
-  c.gradientCorrection = t.boolean("gradient_correction", false);
-  const std::string tension = t.string("negative_pressure", "zero", {"zero", "keep", "interior"});
-  c.tension = tension == "keep" ? Tension::Keep : tension == "interior" ? Tension::Interior : Tension::Zero;
+  c.wallLayout = choice(t, "wall_layout", paper ? WallLayout::BedLine : kDefaults.wallLayout,
+                        {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
+  c.wallPressure = choice(t, "wall_pressure", kDefaults.wallPressure,
+                          {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated}});
+  c.gradientForm = choice(t, "pressure_gradient", paper ? PressureGradientForm::Symmetric : kDefaults.gradientForm,
+                          {{"symmetric", PressureGradientForm::Symmetric},
+                           {"min", PressureGradientForm::Minimum},
+                           {"difference", PressureGradientForm::Difference},
+                           {"conservative", PressureGradientForm::Conservative}});
+  c.gradientCorrection = t.boolean("gradient_correction", kDefaults.gradientCorrection);
+  c.tension = choice(t, "negative_pressure", kDefaults.tension,
+                     {{"zero", Tension::Zero}, {"keep", Tension::Keep}, {"interior", Tension::Interior}});
   c.eos.clampNegative = c.tension == Tension::Zero;
-  c.tensionFloorFraction = t.number("tension_floor", 0.0);
+  c.tensionFloorFraction = t.number("tension_floor", kDefaults.tensionFloorFraction);
   if (c.tensionFloorFraction < 0.0) t.fail("tension_floor", "must be >= 0 (0: no limit)");
-  c.wallSubdivision = static_cast<int>(t.integer("wall_subdivision", 1, 8, 1));
+  c.wallSubdivision = static_cast<int>(t.integer("wall_subdivision", 1, 8, kDefaults.wallSubdivision));
   // A wall particle's own n counts its layer neighbours at dl/subdivision, which the
   // kernel weighs far above a lattice neighbour: its EOS pressure would be tens of kPa.
   if (c.wallSubdivision > 1 && c.wallPressure == WallPressure::Eos)
     t.fail("wall_subdivision", "needs wall_pressure = \"extrapolated\" (an EOS wall pressure reads the denser wall as compressed)");
-  c.surfaceAsymmetry = t.number("surface_asymmetry", 0.0);
+  c.surfaceAsymmetry = t.number("surface_asymmetry", kDefaults.surfaceAsymmetry);
   if (c.surfaceAsymmetry < 0.0) t.fail("surface_asymmetry", "must be >= 0 (0: eq. (22) alone)");
-  // "pairwise" in both presets: "normal" removes the wall friction of the pairwise term
-  // (the curved beds' depths improve from +5.1 / +3.8 % to +2.3 / +0.5 %) but lets the
-  // still tank's odd-even row pressure oscillation reach higher (Hydrostatic.SettlesToRhoGH
-  // reads +4.0 % at 3/4 depth against its 3 %; mpsCases/README.md, "The wall force").
-  c.wallForceNormal = t.string("wall_force", "pairwise", {"pairwise", "normal"}) == "normal";
-  c.densityModel = t.string("density", "summation", {"summation", "continuity"}) == "continuity"
-                       ? DensityModel::Continuity
-                       : DensityModel::Summation;
-  c.densityDiffusion = t.number("density_diffusion", 0.1);
+  c.wallForceNormal = choice(t, "wall_force", kDefaults.wallForceNormal, {{"pairwise", false}, {"normal", true}});
+  c.densityModel = choice(t, "density", kDefaults.densityModel,
+                          {{"summation", DensityModel::Summation}, {"continuity", DensityModel::Continuity}});
+  c.densityDiffusion = t.number("density_diffusion", kDefaults.densityDiffusion);
   if (c.densityDiffusion < 0.0) t.fail("density_diffusion", "must be >= 0 (0: no pressure diffusion)");
   // An EOS wall reads its own number density, which a continuity-carried fluid pressure
   // does not share: a wall particle beside the free surface would pull the water in.
   if (c.densityModel == DensityModel::Continuity && c.wallPressure == WallPressure::Eos)
     t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\" (an EOS wall pressure reads its own number density)");
-  c.shifting = t.string("shifting", "none", {"none", "fickian"}) == "fickian";
-  c.shiftingCoefficient = t.positive("shifting_coefficient", 2.0);
-  c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", true);
+  c.shifting = choice(t, "shifting", kDefaults.shifting, {{"none", false}, {"fickian", true}});
+  c.shiftingCoefficient = t.positive("shifting_coefficient", kDefaults.shiftingCoefficient);
+  c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", kDefaults.shiftingVelocityCorrection);
   const double reMax = std::max(c.reDensity, c.reLaplacian);
   const long needed = static_cast<long>(std::ceil(reMax - 1e-9)) - 1;
   c.dummyLayers = static_cast<int>(t.integer("dummy_layers", 0, 10, needed));
@@ -113,7 +118,7 @@ void readMps(TableReader t, CaseConfig& c) {
 
 void readEos(TableReader t, CaseConfig& c) {
   c.eos.rho0 = c.density;
-  c.eos.gamma = t.positive("gamma", 7.0);
+  c.eos.gamma = t.positive("gamma", kDefaults.eos.gamma);
   const auto c0 = t.optionalPositive("c0");
   c.uMax = t.optionalPositive("u_max");
   c.soundSpeedRatio = t.optionalPositive("ratio");
@@ -121,7 +126,7 @@ void readEos(TableReader t, CaseConfig& c) {
   if (c0) {
     c.eos.c0 = *c0;
   } else if (c.uMax) {
-    c.eos.c0 = *c.uMax * c.soundSpeedRatio.value_or(10.0);
+    c.eos.c0 = *c.uMax * c.soundSpeedRatio.value_or(CaseConfig::kDefaultSoundSpeedRatio);
   } else {
     t.fail("", "give the speed of sound: eos.c0, or eos.u_max (the largest flow speed) and eos.ratio (default 10)");
   }
@@ -133,16 +138,14 @@ void readTime(TableReader t, CaseConfig& c) {
   const TimeStepControl defaults = c.scheme == Scheme::Paper ? TimeStepControl::paper() : TimeStepControl{};
   c.timeControl.courant = t.positive("courant", defaults.courant);
   if (c.timeControl.courant > 10.0) t.fail("courant", "a Courant number above 10 is not a time step");
-  const bool withFlow = defaults.courantSpeed == CourantSpeed::SoundPlusFlow;
-  c.timeControl.courantSpeed = t.string("courant_speed", withFlow ? "sound_plus_flow" : "sound", {"sound", "sound_plus_flow"}) == "sound"
-                                   ? CourantSpeed::Sound
-                                   : CourantSpeed::SoundPlusFlow;
+  c.timeControl.courantSpeed = choice(t, "courant_speed", defaults.courantSpeed,
+                                      {{"sound", CourantSpeed::Sound}, {"sound_plus_flow", CourantSpeed::SoundPlusFlow}});
   c.timeControl.viscousFactor = t.positive("viscous_factor", defaults.viscousFactor);
   c.timeControl.accelerationFactor = t.positive("acceleration_factor", defaults.accelerationFactor);
   c.timeControl.maxDt = t.positive("max_dt", defaults.maxDt);
   c.outputInterval = t.positive("output_interval", c.endTime / 20.0);
   c.probeInterval = t.positive("probe_interval", c.outputInterval / 10.0);
-  c.checkpointInterval = t.number("checkpoint_interval", 0.0);
+  c.checkpointInterval = t.number("checkpoint_interval", kDefaults.checkpointInterval);
   if (c.checkpointInterval < 0.0) t.fail("checkpoint_interval", "must be positive (or 0: no checkpoints)");
   t.finish();
 }

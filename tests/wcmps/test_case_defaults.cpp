@@ -69,3 +69,56 @@ TEST(CaseDefaults, TheReadmePrintsTheLoadersDefaults) {
     EXPECT_EQ(c.timeControl.courantSpeed == CourantSpeed::Sound, readmeSaysSound) << speed;
   }
 }
+
+// The [physics], [turbulence], [mps] and [eos] keys a case leaves out: a case with only
+// what the loader requires.
+TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
+  const auto readme = readmeDefaults();
+  const CaseConfig c = loadCaseText(R"(
+[particles]
+spacing = 0.02
+[eos]
+u_max = 1.0
+[time]
+end_time = 0.1
+[[walls]]
+points = [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [1.0, 0.5]]
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.5, 0.2]
+)",
+                                    "minimal.toml");
+  const std::map<std::string, double> numbers = {
+      {"physics.density", c.density},
+      {"physics.viscosity", c.viscosity},
+      {"turbulence.smagorinsky_constant", c.smagorinsky},
+      {"mps.re_number_density", c.reDensity},
+      {"mps.re_laplacian", c.reLaplacian},
+      {"mps.beta", c.beta},
+      {"mps.tension_floor", c.tensionFloorFraction},
+      {"mps.surface_asymmetry", c.surfaceAsymmetry},
+      {"mps.density_diffusion", c.densityDiffusion},
+      {"mps.shifting_coefficient", c.shiftingCoefficient},
+      {"mps.wall_subdivision", static_cast<double>(c.wallSubdivision)},
+      {"eos.ratio", c.eos.c0 / *c.uMax},
+      {"eos.gamma", c.eos.gamma},
+  };
+  for (const auto& [key, value] : numbers) {
+    ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
+    EXPECT_DOUBLE_EQ(value, leadingNumber(readme.at(key))) << key;
+  }
+  const std::map<std::string, std::pair<bool, std::string>> choices = {
+      {"turbulence.model", {c.sps, "\"sps\""}},
+      {"turbulence.wall_law", {!c.wallLaw.enabled, "false"}},
+      {"mps.density", {c.densityModel == DensityModel::Summation, "\"summation\""}},
+      {"mps.shifting", {!c.shifting, "\"none\""}},
+      {"mps.wall_pressure", {c.wallPressure == WallPressure::Eos, "\"eos\""}},
+      {"mps.wall_force", {!c.wallForceNormal, "\"pairwise\""}},
+      {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},
+  };
+  for (const auto& [key, expected] : choices) {
+    ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
+    EXPECT_TRUE(expected.first) << key << ": the loader's default is not " << expected.second;
+    EXPECT_EQ(readme.at(key).rfind(expected.second, 0), 0u) << key << ": README says " << readme.at(key);
+  }
+}
