@@ -5,7 +5,7 @@
 #include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/physics/eos.hpp"
-#include "wcmps/physics/pressure_gradient_form.hpp"
+#include "wcmps/physics/pressure_settings.hpp"
 #include "wcmps/physics/wall_law.hpp"
 #include "wcmps/time_step.hpp"
 
@@ -138,15 +138,7 @@ struct CaseConfig {
   // MPS
   double reDensity = 2.1;    // in spacings: number density, gradient, divergence
   double reLaplacian = 3.1;  // in spacings: Laplacian
-  double beta = 0.97;
-  // Conservative by default, symmetric in the paper's preset. On the accuracy battery the
-  // conservative form raises C on every ogee by 0.1-0.2, brings both curved beds within 2 %
-  // at the case files' spacing and the still tank's pressure within 0.4 % of the weight of
-  // the water above (the symmetric form: 1.2-2.2 % below it; README, "The WC-MPS scheme");
-  // in the still tank the Minimum form keeps injecting energy and the plain Difference form
-  // blows up (mpsCases/README.md, measured).
-  PressureGradientForm gradientForm = PressureGradientForm::Conservative;
-  bool gradientCorrection = false;  // physics/pressure_term.hpp: the corrective matrix
+  PressureSettings pressure;  // beta, surface asymmetry, gradient form, wall force, correction
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e
   Scheme scheme = Scheme::Default;
   WallLayout wallLayout = WallLayout::Geometry;
@@ -156,14 +148,7 @@ struct CaseConfig {
   WallPressure wallPressure = WallPressure::Eos;
   Tension tension = Tension::Zero;  // also sets eos.clampNegative (Zero)
   double tensionFloorFraction = 0.0;  // tension limited to this x rho0 U_max^2 (0: no limit)
-  double surfaceAsymmetry = 0.0;     // free_surface.hpp; 0: eq. (22) alone
   int wallSubdivision = 1;          // wall and dummy particles per spacing along a wall
-  // Pairwise (false) in both presets: the normal force removes the wall friction of the
-  // pairwise term (the curved beds' depths improve from +5.1 / +3.8 % to +2.3 / +0.5 %)
-  // but lets the still tank's odd-even row pressure oscillation reach higher
-  // (Hydrostatic.SettlesToRhoGH reads +4.0 % at 3/4 depth against its 3 %;
-  // mpsCases/README.md, "The wall force"). pressure_term.hpp.
-  bool wallForceNormal = false;
   DensityModel densityModel = DensityModel::Summation;
   double densityDiffusion = 0.1;     // delta of physics/pressure_evolution.hpp
   bool shifting = false;             // particle_shifting.hpp

@@ -70,7 +70,7 @@ void readMps(TableReader t, CaseConfig& c) {
     if (!(value > 1.0)) t.fail(key, "r_e is in particle spacings and must exceed 1 (r_e > dl)");
     if (value > 10.0) t.fail(key, "r_e above 10 spacings is not a sensible MPS radius");
   }
-  c.beta = t.openInterval("beta", 0.0, 1.0, kDefaults.beta);
+  c.pressure.beta = t.openInterval("beta", 0.0, 1.0, kDefaults.pressure.beta);
   // The scheme is a preset: it chooses the defaults of the keys below, each of which
   // may still be set on its own.
   c.scheme = choice(t, "scheme", kDefaults.scheme, {{"default", Scheme::Default}, {"paper", Scheme::Paper}});
@@ -80,12 +80,12 @@ void readMps(TableReader t, CaseConfig& c) {
                         {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
   c.wallPressure = choice(t, "wall_pressure", kDefaults.wallPressure,
                           {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated}});
-  c.gradientForm = choice(t, "pressure_gradient", paper ? PressureGradientForm::Symmetric : kDefaults.gradientForm,
+  c.pressure.form = choice(t, "pressure_gradient", paper ? PressureGradientForm::Symmetric : kDefaults.pressure.form,
                           {{"symmetric", PressureGradientForm::Symmetric},
                            {"min", PressureGradientForm::Minimum},
                            {"difference", PressureGradientForm::Difference},
                            {"conservative", PressureGradientForm::Conservative}});
-  c.gradientCorrection = t.boolean("gradient_correction", kDefaults.gradientCorrection);
+  c.pressure.corrected = t.boolean("gradient_correction", kDefaults.pressure.corrected);
   c.tension = choice(t, "negative_pressure", kDefaults.tension,
                      {{"zero", Tension::Zero}, {"keep", Tension::Keep}, {"interior", Tension::Interior}});
   c.eos.clampNegative = c.tension == Tension::Zero;
@@ -96,9 +96,9 @@ void readMps(TableReader t, CaseConfig& c) {
   // kernel weighs far above a lattice neighbour: its EOS pressure would be tens of kPa.
   if (c.wallSubdivision > 1 && c.wallPressure == WallPressure::Eos)
     t.fail("wall_subdivision", "needs wall_pressure = \"extrapolated\" (an EOS wall pressure reads the denser wall as compressed)");
-  c.surfaceAsymmetry = t.number("surface_asymmetry", kDefaults.surfaceAsymmetry);
-  if (c.surfaceAsymmetry < 0.0) t.fail("surface_asymmetry", "must be >= 0 (0: eq. (22) alone)");
-  c.wallForceNormal = choice(t, "wall_force", kDefaults.wallForceNormal, {{"pairwise", false}, {"normal", true}});
+  c.pressure.surfaceAsymmetry = t.number("surface_asymmetry", kDefaults.pressure.surfaceAsymmetry);
+  if (c.pressure.surfaceAsymmetry < 0.0) t.fail("surface_asymmetry", "must be >= 0 (0: eq. (22) alone)");
+  c.pressure.wallNormalOnly = choice(t, "wall_force", kDefaults.pressure.wallNormalOnly, {{"pairwise", false}, {"normal", true}});
   c.densityModel = choice(t, "density", kDefaults.densityModel,
                           {{"summation", DensityModel::Summation}, {"continuity", DensityModel::Continuity}});
   c.densityDiffusion = t.number("density_diffusion", kDefaults.densityDiffusion);

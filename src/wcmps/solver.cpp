@@ -104,10 +104,10 @@ void Solver::numberDensityAndPressure(double dt) {
   const bool continuity = config_.densityModel == DensityModel::Continuity;
   if (continuity) scratch_.pOld = particles_.p;
   // n and the surface flags by eqs. (5) and (22) in both models (output, shifting).
-  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.beta, config_.surfaceAsymmetry);
+  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.pressure);
   if (continuity) {
     const PressureEvolutionSettings settings{config_.eos, config_.densityDiffusion,
-                                             config_.gradientForm == PressureGradientForm::Conservative, config_.gravity};
+                                             config_.pressure.form == PressureGradientForm::Conservative, config_.gravity};
     // Buffer particles keep their prescribed pressure; fluid particles advance theirs
     // (at t = 0, dt = 0: the initial pressure stands).
     for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -123,8 +123,7 @@ void Solver::numberDensityAndPressure(double dt) {
 std::optional<Instability> Solver::correct() {
   {
     PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Pressure)]);
-    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.gradientForm, config_.wallForceNormal, scratch_,
-                         config_.gradientCorrection);
+    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.pressure, scratch_);
   }
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Correction)]);
   const auto count = static_cast<long>(grid_.activeCount());

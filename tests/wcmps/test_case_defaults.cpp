@@ -94,9 +94,9 @@ max = [0.5, 0.2]
       {"turbulence.smagorinsky_constant", c.smagorinsky},
       {"mps.re_number_density", c.reDensity},
       {"mps.re_laplacian", c.reLaplacian},
-      {"mps.beta", c.beta},
+      {"mps.beta", c.pressure.beta},
       {"mps.tension_floor", c.tensionFloorFraction},
-      {"mps.surface_asymmetry", c.surfaceAsymmetry},
+      {"mps.surface_asymmetry", c.pressure.surfaceAsymmetry},
       {"mps.density_diffusion", c.densityDiffusion},
       {"mps.shifting_coefficient", c.shiftingCoefficient},
       {"mps.wall_subdivision", static_cast<double>(c.wallSubdivision)},
@@ -113,7 +113,7 @@ max = [0.5, 0.2]
       {"mps.density", {c.densityModel == DensityModel::Summation, "\"summation\""}},
       {"mps.shifting", {!c.shifting, "\"none\""}},
       {"mps.wall_pressure", {c.wallPressure == WallPressure::Eos, "\"eos\""}},
-      {"mps.wall_force", {!c.wallForceNormal, "\"pairwise\""}},
+      {"mps.wall_force", {!c.pressure.wallNormalOnly, "\"pairwise\""}},
       {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},
   };
   for (const auto& [key, expected] : choices) {

@@ -37,7 +37,7 @@ TEST(ConservativeGradient, LinearPressureIsExactOnTheFullLattice) {
   test::Scene s = test::makeScene(16, 12, 0.0, false);
   const double rho0 = 1000.0, gx = 3.0e4, gy = -9810.0;
   for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = 2000.0 + gx * s.ps.x[i] + gy * s.ps.y[i];
-  pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Conservative, false, s.scratch);
+  pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = PressureGradientForm::Conservative}, s.scratch);
   int checked = 0;
   for (std::size_t i = 0; i < s.ps.size(); ++i) {
     const double x = s.ps.x[i] / kDl, y = s.ps.y[i] / kDl;
@@ -66,8 +66,8 @@ double energyDrift(PressureGradientForm form, int steps, double courant) {
     s.grid.update(s.ps);
     s.list.build(s.ps, s.grid, cell, 64);
     s.scratch.resize(s.ps.size());
-    numberDensityAndPressure(s.ps, s.list, s.k, eos, 0.97, 0.0);
-    pressureAcceleration(s.ps, s.list, s.k, rho0, form, false, s.scratch);
+    numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.97});
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = form}, s.scratch);
   };
   const double scale = kDimensions / s.k.density.slope / rho0, k = eos.stiffness(), g = eos.gamma;
   auto energy = [&] {
@@ -118,7 +118,7 @@ TEST(CorrectedGradient, LinearPressureIsExactOnAJitteredBlockToItsEdges) {
       test::Scene s = test::makeScene(12, 9, 0.2, withWall, 0.5 * kDl);
       const double rho0 = 1000.0, gx = 3.0e4, gy = -9810.0;
       for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = 2000.0 + gx * s.ps.x[i] + gy * s.ps.y[i];
-      pressureAcceleration(s.ps, s.list, s.k, rho0, form, false, s.scratch, true);
+      pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = form, .corrected = true}, s.scratch);
       int checked = 0;
       for (std::size_t i = 0; i < s.ps.size(); ++i) {
         if (!s.ps.isFluid(i)) continue;
@@ -137,7 +137,7 @@ TEST(CorrectedGradient, PlainFormIsNotExactThere) {
   test::Scene s = test::makeScene(12, 9, 0.2, false);
   const double rho0 = 1000.0, gx = 3.0e4;
   for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = 2000.0 + gx * s.ps.x[i];
-  pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Difference, false, s.scratch);
+  pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = PressureGradientForm::Difference}, s.scratch);
   double worst = 0.0;
   for (std::size_t i = 0; i < s.ps.size(); ++i) worst = std::max(worst, std::abs(s.scratch.px[i] * rho0 / gx + 1.0));
   EXPECT_GT(worst, 0.2);

@@ -19,7 +19,7 @@ TEST(FreeSurface, AsymmetryTestKeepsADeficientRowByTheWallInTheWater) {
   test::Scene s = test::makeScene(16, 8, 0.0, true, 0.7 * kDl);
   EquationOfState eos;
   for (const double asymmetry : {0.0, 0.2}) {
-    numberDensityAndPressure(s.ps, s.list, s.k, eos, 0.97, asymmetry);
+    numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.97, .surfaceAsymmetry = asymmetry});
     int bottom = 0, bottomFlagged = 0, top = 0, topFlagged = 0;
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       if (!s.ps.isFluid(i)) continue;
@@ -44,7 +44,7 @@ TEST(FreeSurface, TensionIsClippedOnlyNearTheSurface) {
   test::Scene s = test::makeScene(12, 12, 0.0, false);
   EquationOfState eos;
   eos.clampNegative = false;
-  numberDensityAndPressure(s.ps, s.list, s.k, eos, 0.97, 0.0);
+  numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.97});
   for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = -100.0;  // every particle in tension
   clipTensionNearSurface(s.ps, s.list, s.k);
   for (std::size_t i = 0; i < s.ps.size(); ++i) {

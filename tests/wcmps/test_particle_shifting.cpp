@@ -35,7 +35,7 @@ double interiorSpread(const test::Scene& s, int n, int m) {
 // particle flagged surface shifts only along the surface.
 void numberDensity(test::Scene& s) {
   EquationOfState eos;
-  numberDensityAndPressure(s.ps, s.list, s.k, eos, 0.8, 0.0);
+  numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.8});
 }
 
 const ShiftingSettings kShifting{2.0, 1.0, true};

@@ -73,7 +73,7 @@ double energyDrift(bool slopeDivergence, int steps, double courant) {
     s.scratch.resize(s.ps.size());
   };
   auto kick = [&] {
-    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Conservative, false, s.scratch);
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = PressureGradientForm::Conservative}, s.scratch);
     for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.u[i] += 0.5 * dt * s.scratch.px[i], s.ps.v[i] += 0.5 * dt * s.scratch.py[i];
   };
   auto energy = [&] {

@@ -34,7 +34,7 @@ TEST(Sweeps, PressureAccelerationIsTheGradientOperator) {
     Scene s = makeScene(16, 12, 0.2, withWall);
     const double rho0 = 1000.0;
     for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.kind[i] == Kind::Dummy ? 0.0 : 500.0 + 3.0e4 * s.ps.x[i] - 9810.0 * s.ps.y[i] + 1.0e5 * s.ps.x[i] * s.ps.y[i];
-    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureGradientForm::Difference, false, s.scratch);
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = PressureGradientForm::Difference}, s.scratch);
     int checked = 0;
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       if (!s.ps.isFluid(i)) continue;
@@ -55,7 +55,7 @@ TEST(Sweeps, SymmetricAndMinimumFormsDifferFromTheGradientByTheirReference) {
   const double rho0 = 1000.0;
   for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.kind[i] == Kind::Dummy ? 0.0 : 2000.0 - 9810.0 * s.ps.y[i] + 50.0 * std::sin(300.0 * s.ps.x[i]);
   for (const auto form : {PressureGradientForm::Symmetric, PressureGradientForm::Minimum}) {
-    pressureAcceleration(s.ps, s.list, s.k, rho0, form, false, s.scratch);
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = form}, s.scratch);
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       if (!s.ps.isFluid(i)) continue;
       double pMin = s.ps.p[i];
@@ -193,9 +193,9 @@ TEST(Sweeps, NormalOnlyWallForceHasNoTangentialPart) {
     for (std::size_t i = 0; i < ps.size(); ++i) ps.p[i] = 1000.0;
     std::size_t fluid = 0;
     while (!ps.isFluid(fluid)) ++fluid;
-    pressureAcceleration(ps, list, k, 1000.0, PressureGradientForm::Symmetric, false, scratch);
+    pressureAcceleration(ps, list, k, 1000.0, PressureSettings{.form = PressureGradientForm::Symmetric}, scratch);
     const Vec2 pairwise(scratch.px[fluid], scratch.py[fluid]);
-    pressureAcceleration(ps, list, k, 1000.0, PressureGradientForm::Symmetric, true, scratch);
+    pressureAcceleration(ps, list, k, 1000.0, PressureSettings{.form = PressureGradientForm::Symmetric, .wallNormalOnly = true}, scratch);
     const Vec2 normal(scratch.px[fluid], scratch.py[fluid]);
     EXPECT_GT(std::abs(pairwise.x()), 1e-3 * pairwise.y()) << "offset " << offset;
     EXPECT_EQ(normal.x(), 0.0) << "offset " << offset;

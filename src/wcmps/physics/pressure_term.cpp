@@ -17,7 +17,8 @@ constexpr double kMinCorrectionDeterminant = 0.05;
 }  // namespace
 
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                const EquationOfState& eos, double beta, double asymmetry) {
+                                const EquationOfState& eos, const PressureSettings& s) {
+  const double beta = s.beta, asymmetry = s.surfaceAsymmetry;
   const auto count = static_cast<long>(list.count());
   const double asymmetry2 = asymmetry * asymmetry * k.spacing * k.spacing;
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
@@ -58,7 +59,8 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
 }
 
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch, bool corrected) {
+                          const PressureSettings& s, Scratch& scratch) {
+  const PressureGradientForm form = s.form;
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const bool conservativeForm = form == PressureGradientForm::Conservative;
@@ -121,7 +123,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         }
       }
     }
-  }, corrected, conservativeForm, k.solidWeight != 1.0, wallNormalOnly);
+  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly);
 }
 
 }  // namespace wcmps

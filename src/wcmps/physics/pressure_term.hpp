@@ -28,7 +28,7 @@
 #pragma once
 
 #include "wcmps/physics/eos.hpp"
-#include "wcmps/physics/pressure_gradient_form.hpp"
+#include "wcmps/physics/pressure_settings.hpp"
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/operator_constants.hpp"
@@ -41,14 +41,14 @@ namespace wcmps {
 // asymmetry > 0 also |sum_j W_ij r_ij| > asymmetry dl sum_j W_ij (free_surface.hpp).
 // Returns max |n/n0 - 1| over fluid particles not on the free surface.
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                const EquationOfState& eos, double beta, double asymmetry);
+                                const EquationOfState& eos, const PressureSettings& s);
 
-// scratch.px/py = -(1/rho0) <grad p> for fluid particles; wallNormalOnly: the wall
-// particles' terms along their normal only (above); corrected: the sum multiplied by the
+// scratch.px/py = -(1/rho0) <grad p> for fluid particles in the form s.form; wallNormalOnly:
+// the wall particles' terms along their normal only (above); corrected: the sum multiplied by the
 // corrective matrix L_i = [(d/norm) sum_j e_ij r_ij r_ij^T]^-1 (Randles & Libersky 1996;
 // Khayyer & Gotoh's corrected MPS), with which the Difference form is exact for a linear
 // pressure on any particle arrangement, a cut kernel at the free surface included.
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          PressureGradientForm form, bool wallNormalOnly, Scratch& scratch, bool corrected = false);
+                          const PressureSettings& s, Scratch& scratch);
 
 }  // namespace wcmps

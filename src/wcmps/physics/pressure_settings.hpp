@@ -1,0 +1,30 @@
+// The settings of the pressure half of the WC-MPS step (physics/pressure_term.hpp):
+// method eq. (22)'s beta and the project's choices of gradient form and wall force.
+#pragma once
+
+#include "wcmps/physics/pressure_gradient_form.hpp"
+
+namespace wcmps {
+
+// The [mps] keys of the pressure half of the step (the EOS is the case's [eos]). The
+// defaults are the case's: CaseConfig holds one of these and the loader reads it back.
+struct PressureSettings {
+  double beta = 0.97;             // free surface where n* <= beta n0, eq. (22)
+  double surfaceAsymmetry = 0.0;  // free_surface.hpp; 0: eq. (22) alone
+  // Conservative by default, symmetric in the paper's preset. On the accuracy battery the
+  // conservative form raises C on every ogee by 0.1-0.2, brings both curved beds within 2 %
+  // at the case files' spacing and the still tank's pressure within 0.4 % of the weight of
+  // the water above (the symmetric form: 1.2-2.2 % below it; README, "The WC-MPS scheme");
+  // in the still tank the Minimum form keeps injecting energy and the plain Difference form
+  // blows up (mpsCases/README.md, measured).
+  PressureGradientForm form = PressureGradientForm::Conservative;
+  // Pairwise (false) in both presets: the normal-only wall force removes the wall friction
+  // of the pairwise term (the curved beds' depths improve from +5.1 / +3.8 % to
+  // +2.3 / +0.5 %) but lets the still tank's odd-even row pressure oscillation reach higher
+  // (Hydrostatic.SettlesToRhoGH reads +4.0 % at 3/4 depth against its 3 %;
+  // mpsCases/README.md, "The wall force").
+  bool wallNormalOnly = false;
+  bool corrected = false;  // the corrective matrix (below)
+};
+
+}  // namespace wcmps
