@@ -49,7 +49,7 @@ from .common import (console_log, fmt, parse_sets, read_json, results_root, sets
 from .comparison import compare, hydraulics
 from . import executors
 from .runner import Context, RunSpec, run_many
-from .scenes import G, LEVELS, discharge_coefficient, energy_head, level_order, load_scene
+from .scenes import G, LEAN_SUFFIX, LEVELS, discharge_coefficient, energy_head, level_order, load_scene
 
 RHO = 1000.0
 # WES standard crest: C(H_e) = C_d (H_e/H_d)^0.12 (USACE HDC 111-3 / USBR; the exponent fits
@@ -72,6 +72,9 @@ BATTERY = [
     ("ogee45_Hd", "ogee", ("coarse", "medium", "fine")),
     ("ogee60_H100", "ogee", ("coarse", "medium", "fine")),
     ("ogee60_Hd", "ogee", ("coarse", "medium", "fine")),
+    # lean variants (issue 19): run only when named (--scenes, --only), judged against
+    # their full scene by scripts/lean
+    ("ogee60_H100_lean", "ogee", ("coarse", "medium", "fine")),
     ("curvedBed_q1115", "curved", ("coarse", "medium")),
     ("curvedBed_q0375", "curved", ("coarse", "medium")),
 ]
@@ -86,7 +89,7 @@ BATTERY_SETS = {"hydrostatic": {"time.output_interval": "0.025"}}
 # side; the dam break to 0.9 s), for the budget's estimates only; another level costs
 # (Δl_medium/Δl)^3 as much (2D, Δt ∝ Δl). The paper's scheme (C 0.2 on c0) takes about 2.3x.
 MEDIUM_CPU_S = {"hydrostatic": 8.0, "damBreak": 40.0, "ogee45_H100": 36.0, "ogee45_Hd": 33.0,
-                "ogee60_H100": 490.0, "ogee60_Hd": 510.0, "curvedBed_q1115": 70.0,
+                "ogee60_H100": 490.0, "ogee60_Hd": 510.0, "ogee60_H100_lean": 250.0, "curvedBed_q1115": 70.0,
                 "curvedBed_q0375": 53.0}
 
 
@@ -471,9 +474,12 @@ def plan(levels, scenes=None, budget_s=3600.0, only=None):
     """[(scene, kind, level, run?, note)] for the levels asked (only: a set of
     (scene, level) pairs to keep, for a reduced battery)."""
     out = []
+    named = set(scenes or ()) | {s for s, _ in (only or ())}
     for scene, kind, allowed in BATTERY:
         if scenes and scene not in scenes:
             continue
+        if scene.endswith(LEAN_SUFFIX) and scene not in named:
+            continue            # the lean variants run only when asked for by name
         for level in level_order([l for l in levels if l in allowed]):
             est = estimated_cpu_s(scene, level)
             if only is not None and (scene, level) not in only:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from .common import ROOT, fmt, write_text
 from .comparison import curve_values
-from .scenes import level_order
+from .scenes import LEAN_SUFFIX, level_order
 
 METHOD_LABEL = {"mps": "WC-MPS", "vof": "interFoam (VOF)"}
 METHOD_STYLE = {"mps": dict(color="tab:blue", marker="o"), "vof": dict(color="tab:red", marker="s")}
@@ -192,12 +192,16 @@ def plot_speed_accuracy(path, scene_name, rows, curve_info, note="", cost="wall_
     plt, fig, axes = _grid(n, 4.6, 3.9)
     for ax, (curve, y, label) in zip(axes.flat, panels):
         info = curve_info[curve]
-        for method in ("mps", "vof"):
-            pts = _method_points(rows, method, cost, f"{y}.{curve}.rmse")
+        for method, variant in (("mps", "full"), ("vof", "full"), ("mps", "lean"), ("vof", "lean")):
+            pts = _method_points([r for r in rows if r.get("variant", "full") == variant],
+                                 method, cost, f"{y}.{curve}.rmse")
             if not pts:
                 continue
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], label=METHOD_LABEL[method],
-                    **METHOD_STYLE[method])
+            style = dict(METHOD_STYLE[method])
+            if variant == "lean":
+                style.update(markerfacecolor="none", linestyle="--")
+            ax.plot([p[0] for p in pts], [p[1] for p in pts],
+                    label=METHOD_LABEL[method] + (" lean" if variant == "lean" else ""), **style)
             for p in pts:
                 ax.annotate(p[2], (p[0], p[1]), textcoords="offset points", xytext=(4, 4),
                             fontsize=8, color=METHOD_STYLE[method]["color"])
@@ -256,6 +260,61 @@ def _table(header, rows):
     return "\n".join(out)
 
 
+def cpu_to_reach(points, target):
+    """CPU seconds one method needs for an error `target`, from its runs' (cpu_s, error):
+    log-log interpolation between the two cheapest successive runs whose errors bracket it.
+    Returns (cpu_s, how): how is "interpolated", "at most" (its cheapest run is already at
+    least as accurate: cpu_s is that run's) or "not reached" (cpu_s None)."""
+    pts = sorted((c, e) for c, e in points if c and e and c > 0 and e > 0)
+    if not pts:
+        return None, "not reached"
+    if pts[0][1] <= target:
+        return pts[0][0], "at most"
+    for (c0, e0), (c1, e1) in zip(pts, pts[1:]):
+        if e1 <= target < e0:
+            f = math.log(target / e0) / math.log(e1 / e0)
+            return math.exp(math.log(c0) + f * math.log(c1 / c0)), "interpolated"
+    return None, "not reached"
+
+
+def equal_accuracy(rows, curve_info):
+    """Per scored curve (against the lines' reference) and variant (full; lean where the
+    lean scene's runs are given): the error both methods reach (the larger of their best
+    errors), the CPU seconds each needs for it and the ratio MPS / VOF."""
+    out = []
+    for curve in primary_curves(curve_info):
+        key = f"ref.{curve}.rmse"
+        for variant in ("full", "lean"):
+            pts = {m: [(r.get("cpu_s"), r.get(key)) for r in rows if r["method"] == m
+                       and r.get("variant", "full") == variant and r["status"] == "ok"
+                       and r.get(key) is not None]
+                   for m in ("mps", "vof")}
+            if not pts["mps"] or not pts["vof"]:
+                continue
+            target = max(min(e for _, e in pts["mps"]), min(e for _, e in pts["vof"]))
+            (cm, hm), (cv, hv) = cpu_to_reach(pts["mps"], target), cpu_to_reach(pts["vof"], target)
+            ratio = cm / cv if cm and cv else None
+            out.append({"curve": curve, "variant": variant, "error": target,
+                        "unit": curve_info[curve].get("unit") or "", "mps_cpu_s": cm, "mps_how": hm,
+                        "vof_cpu_s": cv, "vof_how": hv, "ratio": ratio,
+                        "ratio_how": "at least" if hv == "at most" and hm == "interpolated" else
+                        "at most" if hm == "at most" and hv == "interpolated" else
+                        "cheapest runs" if hm == hv == "at most" else ""})
+    return out
+
+
+def equal_accuracy_table(items):
+    def cpu(c, how):
+        return "" if c is None else (f"≤ {fmt(c)}" if how == "at most" else fmt(c))
+    body = [[it["curve"], it["variant"], f"{fmt(it['error'])} {it['unit']}".strip(),
+             cpu(it["mps_cpu_s"], it["mps_how"]) or it["mps_how"],
+             cpu(it["vof_cpu_s"], it["vof_how"]) or it["vof_how"],
+             (f"{it['ratio_how']} " if it["ratio_how"] else "") + fmt(it["ratio"]) if it["ratio"] else ""]
+            for it in items]
+    return _table(["curve (against the reference)", "scene", "error both reach", "WC-MPS CPU [s]",
+                   "interFoam CPU [s]", "MPS / VOF"], body)
+
+
 def cost_table(rows):
     body = []
     for r in rows:
@@ -269,15 +328,29 @@ def cost_table(rows):
                    "threads/ranks", "status"], body)
 
 
+def lean_rows(scene_name, results):
+    """The runs of the scene's lean variant, from its own study (results/<S>_lean/runs.csv),
+    marked variant = "lean"; [] when it has none."""
+    path = Path(results) / f"{scene_name}{LEAN_SUFFIX}" / "runs.csv"
+    if scene_name.endswith(LEAN_SUFFIX) or not path.is_file():
+        return []
+    rows = read_csv(path)
+    for r in rows:
+        r["variant"] = "lean"
+    return [r for r in rows if r.get("status") == "ok"]
+
+
 def write_all(out, scene, rows, curve_info, meta, by_run):
     out = Path(out)
     from .study import BASE_COLUMNS
     write_csv(out / "runs.csv", rows, BASE_COLUMNS)
     ords = orders(rows, curve_info)
     ok_rows = [r for r in rows if r["status"] == "ok"]
-    sa = plot_speed_accuracy(out / "speed_vs_accuracy.png", scene.name, ok_rows, curve_info)
-    sa_cpu = plot_speed_accuracy(out / "speed_vs_accuracy_cpu.png", scene.name, ok_rows, curve_info,
+    lean = lean_rows(scene.name, out.parent)
+    sa = plot_speed_accuracy(out / "speed_vs_accuracy.png", scene.name, ok_rows + lean, curve_info)
+    sa_cpu = plot_speed_accuracy(out / "speed_vs_accuracy_cpu.png", scene.name, ok_rows + lean, curve_info,
                                  note=" — CPU seconds", cost="cpu_s")
+    eq = equal_accuracy(ok_rows + lean, curve_info)
     cv = plot_convergence(out / "convergence.png", scene.name, ok_rows, curve_info, ords)
     md = [f"# Paired study: {scene.name}", "",
           f"Written {time.strftime('%Y-%m-%d %H:%M')} by `{meta.get('command') or 'scripts/study'}`. "
@@ -316,6 +389,14 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
         if sa_cpu:
             md += [f"The same against CPU seconds (less sensitive to what else runs on the "
                    f"machine): [{sa_cpu.name}]({sa_cpu.name}).", ""]
+    if eq:
+        md += ["## Cost of equal accuracy", "", equal_accuracy_table(eq), "",
+               "For each curve scored against the lines' reference: the error both methods "
+               "reach (the larger of their best errors over the levels run), the CPU seconds "
+               "each needs for it, interpolated log-log between its two levels that bracket "
+               "it (≤: its cheapest run is already that accurate), and their ratio. "
+               + ("'lean' is the scene's lean variant (its own study, results/"
+                  f"{scene.name}{LEAN_SUFFIX}/)." if lean else ""), ""]
     if cv:
         md += ["## Convergence", "", f"![convergence]({cv.name})", ""]
         if ords:

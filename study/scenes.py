@@ -1,7 +1,9 @@
 """Scenes of a paired study: the MPS case, the foam case, the lines file and what the
 hydraulics say the answer should be (method §5).
 
-A scene `S` has mpsCases/S.toml, foamCases/S/Allrun and compare/lines/S.toml. Levels:
+A scene `S` has mpsCases/S.toml, foamCases/S/Allrun and compare/lines/S.toml. A lean scene
+`S_lean` (issue 19: S with only the water its scored lines need) is scored on S's lines
+unless it has its own, and reads S's targets. Levels:
 Δl (MPS) and the cell size h (VOF) halve from level to level; `medium` is the case file's
 spacing (the foam cases' medium mesh has h = Δl, coarse 2 Δl, fine Δl/2).
 """
@@ -49,6 +51,17 @@ class Scene:
     def family(self):
         return re.sub(r"_.*", "", self.name)
 
+    @property
+    def full_name(self):
+        """The scene a lean variant is cut from (the scene itself if it is not lean)."""
+        return full_scene_name(self.name)
+
+    @property
+    def upstream_height(self):
+        """P: the crest apex above the upstream floor (an ogee's H_p unless the approach is
+        shallower, [bed] upstream_height)."""
+        return self.bed.get("upstream_height", self.bed.get("weir_height"))
+
     def spacing_at(self, level):
         return self.spacing * LEVELS[level]
 
@@ -94,9 +107,10 @@ class Scene:
     def head_ratio(self):
         """H/H_d of an ogee scene: _H100 = 1.00, _H133 = 1.33; _Hd (design head, q = 2.2
         H_d^1.5) = 1."""
-        if self.name.endswith("_Hd"):
+        name = self.full_name
+        if name.endswith("_Hd"):
             return 1.0
-        m = re.search(r"_H(\d{3})$", self.name)
+        m = re.search(r"_H(\d{3})$", name)
         return int(m.group(1)) / 100.0 if m else None
 
     def expectations(self):
@@ -109,13 +123,13 @@ class Scene:
             ratio = self.head_ratio()
             item = {"name": "discharge_coefficient", "what": "C = q / H_e^1.5, energy head "
                     f"H_e at the upstream gauge x = {x_head:g} m", "x": x_head,
-                    "half_width": 0.25 * hd, "weir_height": self.bed["weir_height"]}
+                    "half_width": 0.25 * hd, "weir_height": self.upstream_height}
             if ratio is not None and abs(ratio - 1.0) < 1e-9:
                 item["target"] = WES_C_DESIGN
                 item["source"] = "WES crest at H/H_d = 1, q = C H^1.5, C = 2.18-2.22 (USACE/USBR)"
             out.append(item)
         if self.bed.get("type") == "hump" and q:
-            m = re.search(r"_(q\d{4})", self.name)
+            m = re.search(r"_(q\d{4})", self.full_name)
             depth = CURVED_BED_DEPTH.get(m.group(1)) if m else None
             yc = (q * q / G) ** (1.0 / 3.0)
             item = {"name": "upstream_depth", "what": "mean depth over x in [-1.9, -1.5] m",
@@ -126,6 +140,13 @@ class Scene:
                                   "(Sivakumaran et al. 1983), on the project's stand-in hump")
             out.append(item)
         return out
+
+
+LEAN_SUFFIX = "_lean"
+
+
+def full_scene_name(name):
+    return name[:-len(LEAN_SUFFIX)] if name.endswith(LEAN_SUFFIX) else name
 
 
 def load_scene(name, mps_dir=None, foam_dir=None, lines_dir=None):
@@ -152,6 +173,8 @@ def load_scene(name, mps_dir=None, foam_dir=None, lines_dir=None):
         q = inlet["velocity"] * inlet["depth"]
     foam = foam_dir / name
     lines = lines_dir / f"{name}.toml"
+    if not lines.is_file():
+        lines = lines_dir / f"{full_scene_name(name)}.toml"
     return Scene(name=name, mps_case=mps_case,
                  foam_case=foam if (foam / "Allrun").is_file() else None,
                  lines=lines if lines.is_file() else None,
@@ -163,11 +186,12 @@ def load_scene(name, mps_dir=None, foam_dir=None, lines_dir=None):
 
 
 def paired_scenes():
-    """Scenes with an MPS case, a foam case and a lines file."""
+    """Scenes with an MPS case, a foam case and a lines file (a lean scene: its own or its
+    full scene's)."""
     out = []
     for p in sorted((ROOT / "mpsCases").glob("*.toml")):
-        if (ROOT / "foamCases" / p.stem / "Allrun").is_file() and \
-                (ROOT / "compare" / "lines" / f"{p.stem}.toml").is_file():
+        s = load_scene(p.stem)
+        if s.has_foam() and s.lines is not None:
             out.append(p.stem)
     return out
 
