@@ -35,6 +35,10 @@ case $what in
 dicts)
     wcmps=$1
     "$foam/tools/blockMeshDicts.sh" "$wcmps" check || exit 1
+    # the lean scenes (issue 19) beside the generator's own list
+    for d in "$foam"/*_lean; do
+        [ -f "$d/Allrun" ] && { "$foam/tools/blockMeshDicts.sh" "$wcmps" check "$(basename "$d")" || exit 1; }
+    done
     "$py" "$(dirname "$0")/check_case_parameters.py" "$foam" "$foam/../mpsCases"
     ;;
 mesh)
