@@ -1,4 +1,5 @@
-// Inflow by particle recycling, method §4, both of the paper's variants.
+// Inflow by particle recycling, method §4, both of the paper's variants: the row clock
+// they share (Inflow) and the two ways particles cross x_in (BufferInflow, FixedInflow).
 //
 // Rows: particles enter on rows y_k = bed + k dl, k = 1..N (N dl = the inlet depth).
 // Each row keeps the distance s_k that its newest particle has travelled; when
@@ -25,16 +26,19 @@
 #include "wcmps/boundaries/storage_pool.hpp"
 #include "wcmps/case.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace wcmps {
 
 class Inflow {
  public:
-  Inflow(const InletSpec& spec, double spacing, double density, double gravity);
+  // The variant of spec.type (Buffer or Fixed).
+  [[nodiscard]] static std::unique_ptr<Inflow> make(const InletSpec& spec, double spacing, double density, double gravity);
+  virtual ~Inflow() = default;
 
   // The inlet particles of the initial state (buffer or fixed layers).
-  void addInitialParticles(Particles& ps) const;
+  virtual void addInitialParticles(Particles& ps) const = 0;
   // Moves the buffer, converts and inserts particles; returns how many became fluid
   // (less those that flowed back out through the inlet).
   long apply(Particles& ps, StoragePool& pool, double dt, double time);
@@ -58,12 +62,21 @@ class Inflow {
   // Fixed variant: insertions held back a step because the row's fluid was too close.
   [[nodiscard]] long heldBack() const noexcept { return heldBack_; }
 
- private:
+ protected:
+  Inflow(const InletSpec& spec, double spacing, double density, double gravity);
+
+  // The variant's part of a step before the row clock; returns the particles that
+  // became fluid (less those that left through the inlet).
+  virtual long advance(Particles& ps, StoragePool& pool, double dt) = 0;
+  // Where the row clock places new particles: the outer edge of the first column.
+  [[nodiscard]] virtual double insertionEdge() const noexcept = 0;
+  // Whether the particle due on row k (s: the distance its row has travelled) waits.
+  [[nodiscard]] virtual bool holdBack(int /*row*/, double /*s*/) const noexcept { return false; }
+  // Places the particle due on row k; returns how many became fluid by it.
+  virtual long insert(Particles& ps, StoragePool& pool, int row, const Vec2& position, const Vec2& velocity) = 0;
+
   [[nodiscard]] double rowY(int row) const noexcept { return spec_.bed + (row - spec_.rowShift) * spacing_; }
   [[nodiscard]] int rowOf(double y) const noexcept;
-  [[nodiscard]] double bufferPressure(int row) const noexcept;
-  void updateDepth(const Particles& ps, double dt);
-  void measureRowGaps(const Particles& ps);
 
   InletSpec spec_;
   double spacing_, density_, gravity_;
@@ -72,8 +85,39 @@ class Inflow {
   int rows_;
   int maxRows_;
   std::vector<double> travelled_;  // s_k, index k (1..maxRows)
-  std::vector<double> rowGap_;     // fixed variant: free distance downstream of x_in
   long heldBack_ = 0;
+};
+
+// The paper's improved variant: the buffer zone upstream of x_in.
+class BufferInflow final : public Inflow {
+ public:
+  BufferInflow(const InletSpec& spec, double spacing, double density, double gravity)
+      : Inflow(spec, spacing, density, gravity) {}
+  void addInitialParticles(Particles& ps) const override;
+
+ private:
+  long advance(Particles& ps, StoragePool& pool, double dt) override;
+  [[nodiscard]] double insertionEdge() const noexcept override { return spec_.x - spec_.layers * spacing_; }
+  long insert(Particles& ps, StoragePool& pool, int row, const Vec2& position, const Vec2& velocity) override;
+  [[nodiscard]] double bufferPressure(int row) const noexcept;
+  void updateDepth(const Particles& ps, double dt);
+};
+
+// The original variant: fixed layers upstream of x_in, new fluid particles at x_in.
+class FixedInflow final : public Inflow {
+ public:
+  FixedInflow(const InletSpec& spec, double spacing, double density, double gravity)
+      : Inflow(spec, spacing, density, gravity) {}
+  void addInitialParticles(Particles& ps) const override;
+
+ private:
+  long advance(Particles& ps, StoragePool& pool, double dt) override;
+  [[nodiscard]] double insertionEdge() const noexcept override { return spec_.x; }
+  [[nodiscard]] bool holdBack(int row, double s) const noexcept override;
+  long insert(Particles& ps, StoragePool& pool, int row, const Vec2& position, const Vec2& velocity) override;
+  void measureRowGaps(const Particles& ps);
+
+  std::vector<double> rowGap_;  // free distance downstream of x_in, per row
 };
 
 }  // namespace wcmps

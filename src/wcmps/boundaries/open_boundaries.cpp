@@ -6,7 +6,7 @@
 namespace wcmps {
 
 OpenBoundaries::OpenBoundaries(const CaseConfig& c) : spacing_(c.spacing), storageParticles_(c.storageParticles) {
-  if (c.inlet.type != InletType::None) inflow_.emplace(c.inlet, c.spacing, c.density, std::abs(c.gravity.y()));
+  if (c.inlet.type != InletType::None) inflow_ = Inflow::make(c.inlet, c.spacing, c.density, std::abs(c.gravity.y()));
   if (c.outlet.type != OutletType::None) outflow_.emplace(c.outlet, c.spacing);
   history_.push_back({0.0, 0, 0});
 }

@@ -7,6 +7,7 @@
 #include "wcmps/boundaries/outflow.hpp"
 #include "wcmps/boundaries/storage_pool.hpp"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -31,7 +32,7 @@ class OpenBoundaries {
 
   explicit OpenBoundaries(const CaseConfig& config);
 
-  [[nodiscard]] bool active() const noexcept { return inflow_.has_value() || outflow_.has_value(); }
+  [[nodiscard]] bool active() const noexcept { return inflow_ != nullptr || outflow_.has_value(); }
   // Inlet layers, the outlet wall and the storage pool of the initial state.
   void addInitialParticles(Particles& ps) const;
   // After the correction of a step at `time` (end of the step).
@@ -41,7 +42,7 @@ class OpenBoundaries {
   [[nodiscard]] long outflowParticles() const noexcept { return outflowTotal_; }
   [[nodiscard]] long storageMin() const noexcept { return pool_.fewest(); }
   [[nodiscard]] const StoragePool& pool() const noexcept { return pool_; }
-  [[nodiscard]] const Inflow* inflow() const noexcept { return inflow_ ? &*inflow_ : nullptr; }
+  [[nodiscard]] const Inflow* inflow() const noexcept { return inflow_.get(); }
   // Discharge per unit width (m^2/s) through the inlet and outlet between t0 and t1.
   [[nodiscard]] double dischargeIn(double t0, double t1) const;
   [[nodiscard]] double dischargeOut(double t0, double t1) const;
@@ -51,7 +52,7 @@ class OpenBoundaries {
 
   double spacing_;
   long storageParticles_;
-  std::optional<Inflow> inflow_;
+  std::unique_ptr<Inflow> inflow_;
   std::optional<Outflow> outflow_;
   StoragePool pool_;
   long inflowTotal_ = 0, outflowTotal_ = 0;
