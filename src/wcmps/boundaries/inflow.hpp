@@ -35,6 +35,8 @@ class Inflow {
  public:
   // The variant of spec.type (Buffer or Fixed).
   [[nodiscard]] static std::unique_ptr<Inflow> make(const InletSpec& spec, double spacing, double density, double gravity);
+  // (abstract: make() or a variant's constructor, which is this one)
+  Inflow(const InletSpec& spec, double spacing, double density, double gravity);
   virtual ~Inflow() = default;
 
   // The inlet particles of the initial state (buffer or fixed layers).
@@ -63,8 +65,6 @@ class Inflow {
   [[nodiscard]] long heldBack() const noexcept { return heldBack_; }
 
  protected:
-  Inflow(const InletSpec& spec, double spacing, double density, double gravity);
-
   // The variant's part of a step before the row clock; returns the particles that
   // became fluid (less those that left through the inlet).
   virtual long advance(Particles& ps, StoragePool& pool, double dt) = 0;
@@ -91,8 +91,7 @@ class Inflow {
 // The paper's improved variant: the buffer zone upstream of x_in.
 class BufferInflow final : public Inflow {
  public:
-  BufferInflow(const InletSpec& spec, double spacing, double density, double gravity)
-      : Inflow(spec, spacing, density, gravity) {}
+  using Inflow::Inflow;
   void addInitialParticles(Particles& ps) const override;
 
  private:
@@ -106,8 +105,7 @@ class BufferInflow final : public Inflow {
 // The original variant: fixed layers upstream of x_in, new fluid particles at x_in.
 class FixedInflow final : public Inflow {
  public:
-  FixedInflow(const InletSpec& spec, double spacing, double density, double gravity)
-      : Inflow(spec, spacing, density, gravity) {}
+  using Inflow::Inflow;
   void addInitialParticles(Particles& ps) const override;
 
  private:
