@@ -51,6 +51,13 @@ double Particles::largestFluidSpeed() const noexcept {
   return largest;
 }
 
+double Particles::topFluidY(double atX, double halfWidth) const noexcept {
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (kind[i] == Kind::Fluid && std::abs(x[i] - atX) < halfWidth) top = std::max(top, y[i]);
+  return top;
+}
+
 std::size_t Particles::bytes() const noexcept {
   std::size_t total = 0;
   for (const auto* a : {&x, &y, &u, &v, &p, &n}) total += a->capacity() * sizeof(double);

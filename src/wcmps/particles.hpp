@@ -39,6 +39,9 @@ struct Particles {
   [[nodiscard]] std::size_t count(Kind k) const noexcept;
   // The largest |u| of the fluid particles (0 when there are none).
   [[nodiscard]] double largestFluidSpeed() const noexcept;
+  // The highest fluid particle's y within |x_i - x| < halfWidth (-inf when there is none):
+  // the one surface search of the gauges and of the buffer inlet's depth gauge.
+  [[nodiscard]] double topFluidY(double x, double halfWidth) const noexcept;
   // Bytes held by the arrays (capacity).
   [[nodiscard]] std::size_t bytes() const noexcept;
   // Reorders every array so that new index i holds old index order[i].

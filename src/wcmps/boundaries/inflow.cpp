@@ -77,10 +77,7 @@ void BufferInflow::addInitialParticles(Particles& ps) const {
 }
 
 void BufferInflow::updateDepth(const Particles& ps, double dt) {
-  const double gaugeX = spec_.x + spec_.depthGaugeOffset;
-  double top = -INFINITY;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.kind[i] == Kind::Fluid && std::abs(ps.x[i] - gaugeX) < spacing_) top = std::max(top, ps.y[i]);
+  const double top = ps.topFluidY(spec_.x + spec_.depthGaugeOffset, spacing_);
   if (!std::isfinite(top)) return;  // nothing there yet
   // The surface is half a spacing above the top particle; its row k has its top at
   // bed + (k + 1/2 - rowShift) dl.

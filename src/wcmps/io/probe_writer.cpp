@@ -23,9 +23,7 @@ std::string printedTime(double time) {
 }  // namespace
 
 double surfaceElevation(const Particles& ps, double x, double spacing) {
-  double top = -INFINITY;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.kind[i] == Kind::Fluid && std::abs(ps.x[i] - x) < spacing) top = std::max(top, ps.y[i]);
+  const double top = ps.topFluidY(x, spacing);
   return std::isfinite(top) ? top + 0.5 * spacing : std::numeric_limits<double>::quiet_NaN();
 }
 
