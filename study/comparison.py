@@ -132,12 +132,17 @@ def read_line_csv(path):
     return cols
 
 
-def curve_values(cmp_rec, curve, method):
-    """(coordinates, values of `method`) of one curve of a comparison."""
+def curve_columns(cmp_rec, curve):
+    """Every column (read_line_csv) of one curve of a comparison, or None."""
     c = cmp_rec.get("curves", {}).get(curve)
     if not c or not c.get("_csv"):
         return None
-    data = read_line_csv(Path(cmp_rec["out"]) / c["_csv"])
+    return read_line_csv(Path(cmp_rec["out"]) / c["_csv"])
+
+
+def curve_values(cmp_rec, curve, method):
+    """(coordinates, values of `method`) of one curve of a comparison."""
+    data = curve_columns(cmp_rec, curve)
     if data is None:
         return None
     return data["coordinate"], data[method]
@@ -159,7 +164,7 @@ def hydraulics(scene, cmp_rec, method):
             if not sel:
                 continue
             eta = sum(sel) / len(sel)
-            c = discharge_coefficient(eta, scene.discharge, e["weir_height"])
+            c = discharge_coefficient(eta, scene.discharge, e["upstream_height"])
             out["head_m"] = eta
             out["discharge_coefficient"] = c
             if "target" in e:

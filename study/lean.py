@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from .common import ROOT, console_log, results_root, sets_tag, write_json, write_text
-from .comparison import compare, curve_values, hydraulics
+from .comparison import compare, curve_columns, hydraulics
 from . import executors
 from .runner import Context, RunSpec, run_many
 from .scenes import FOAM_LEVELS, G, LEAN_SUFFIX, LEVELS, full_scene_name, load_scene
@@ -62,7 +62,8 @@ def scales(scene):
     hd = scene.bed.get("design_head")
     if hd is None and scene.discharge:
         hd = (scene.discharge ** 2 / G) ** (1.0 / 3.0)
-    hd = hd or 0.1
+    if not hd:
+        raise ValueError(f"{scene.name}: no design head and no discharge to scale the 1 % floor by")
     return hd, RHO * G * hd
 
 
@@ -72,11 +73,6 @@ def halves(window):
     return (a, m), (m, b)
 
 
-def run_window(scene, rec):
-    a, b, _ = scene.window_for(rec.get("target_end_s"))
-    return (a, b)
-
-
 def curve_map(cmp, method):
     """{curve: (coordinates, values)} of one comparison; a surface with a reference keeps
     only the stations where the reference has values, where it is scored (upstream of
@@ -84,15 +80,13 @@ def curve_map(cmp, method):
     head, which C reads, is what the two runs share there)."""
     out = {}
     for curve in cmp.get("curves", {}):
-        cv = curve_values(cmp, curve, method)
-        if cv is None:
+        data = curve_columns(cmp, curve)
+        if data is None:
             continue
-        x, y = np.asarray(cv[0], float), np.asarray(cv[1], float)
-        if curve.endswith("_elevation"):
-            ref = curve_values(cmp, curve, "reference")
-            if ref is not None and np.isfinite(np.asarray(ref[1], float)).any():
-                keep = np.isfinite(np.asarray(ref[1], float))
-                x, y = x[keep], y[keep]
+        x, y = np.asarray(data["coordinate"], float), np.asarray(data[method], float)
+        keep = np.isfinite(np.asarray(data["reference"], float))
+        if curve.endswith("_elevation") and keep.any():
+            x, y = x[keep], y[keep]
         out[curve] = (x, y)
     return out
 
@@ -112,12 +106,13 @@ def rms_difference(a, b):
     return float(np.sqrt(np.mean((ya[ok] - yb[ok]) ** 2))) if ok.any() else math.nan
 
 
-def run_scores(scene, rec, method, ctx, out_root, log):
-    """The comparisons of one run on its scene's lines: {'all', 'half1', 'half2'} each
-    {'cmp', 'hyd', 'ref', 'curves'}."""
-    win = run_window(scene, rec)
+def run_scores(scene, rec, method, ctx, out_root, log, with_halves=True):
+    """The comparisons of one run on its scene's lines: {'all'} and, with_halves, {'half1',
+    'half2'}, each {'hyd', 'ref', 'curves', 'window'} (a noise rerun needs only 'all')."""
+    win = scene.window_for(rec.get("target_end_s"))[:2]
+    windows = (("all", win),) + (tuple(zip(("half1", "half2"), halves(win))) if with_halves else ())
     out = {}
-    for tag, w in (("all", win),) + tuple(zip(("half1", "half2"), halves(win))):
+    for tag, w in windows:
         cmp = compare(scene, ctx, out_root / f"{rec['name']}_lean_{tag}", **{method: rec},
                       window=w, plots=False, log=log)
         if not cmp.get("ok"):
@@ -128,16 +123,13 @@ def run_scores(scene, rec, method, ctx, out_root, log):
     return out
 
 
-def _nan(x):
-    return math.nan if x is None else x
-
-
-def noise_of(s, get, reruns=()):
-    """max(half the difference of the two half-window values, |rerun - run| of each rerun)."""
-    a, b, c = _nan(get(s["half1"])), _nan(get(s["half2"])), _nan(get(s["all"]))
-    out = [0.5 * abs(a - b)]
-    for r in reruns:
-        out.append(abs(_nan(get(r["all"])) - c))
+def noise_of(s, get, reruns=(), distance=lambda a, b: abs(a - b)):
+    """max(half the distance of the two half-window values, the distance of each rerun's to
+    the run's): `get` picks a value (a number, or a curve with distance=rms_difference) from
+    one window's scores, None when it has none."""
+    def d(a, b):
+        return math.nan if a is None or b is None else distance(a, b)
+    out = [0.5 * d(get(s["half1"]), get(s["half2"]))] + [d(get(r["all"]), get(s["all"])) for r in reruns]
     out = [x for x in out if math.isfinite(x)]
     return max(out) if out else math.nan
 
@@ -173,10 +165,7 @@ def judge(full, lean, scale_len, scale_p, reruns=()):
         if kind is None or curve not in la["curves"]:
             continue
         diff = rms_difference(la["curves"][curve], c)
-        noise = 0.5 * rms_difference(full["half1"]["curves"][curve], full["half2"]["curves"][curve])
-        for r in reruns:
-            if curve in r["all"]["curves"]:
-                noise = max(noise, rms_difference(r["all"]["curves"][curve], c))
+        noise = noise_of(full, lambda s: s["curves"].get(curve), reruns, rms_difference)
         scale = {"surface": scale_len, "pressure": scale_p,
                  "profile": float(np.nanmax(np.abs(c[1]))) if np.isfinite(c[1]).any() else math.nan}[kind]
         add(f"{curve}, lean against full (RMS)", "", math.nan, math.nan, diff, noise, scale)
@@ -274,8 +263,11 @@ def main(argv=None):
                 lsc = run_scores(lean_scene, lr, method, ctx, results / name / "compare", log)
                 rr = [recs.get((full_scene.name, method, level, "rerun", i))
                       for i in range(len(NOISE_SETS[method]))]
+                if any(not (r and r.get("ok")) for r in rr):
+                    log(f"{name}: {method} {level}: a noise rerun failed; the noise is that of the others")
                 rr = [r for r in rr if r and r.get("ok")]
-                rs = [run_scores(full_scene, r, method, ctx, results / full_scene.name / "compare", log) for r in rr]
+                rs = [run_scores(full_scene, r, method, ctx, results / full_scene.name / "compare", log,
+                                 with_halves=False) for r in rr]
                 rows = judge(fs, lsc, ls, ps, rs)
                 costs = {"full": cost_of(fr), "lean": cost_of(lr)}
                 md, kept = render(name, method, level, costs, rows)

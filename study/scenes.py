@@ -123,7 +123,7 @@ class Scene:
             ratio = self.head_ratio()
             item = {"name": "discharge_coefficient", "what": "C = q / H_e^1.5, energy head "
                     f"H_e at the upstream gauge x = {x_head:g} m", "x": x_head,
-                    "half_width": 0.25 * hd, "weir_height": self.upstream_height}
+                    "half_width": 0.25 * hd, "upstream_height": self.upstream_height}
             if ratio is not None and abs(ratio - 1.0) < 1e-9:
                 item["target"] = WES_C_DESIGN
                 item["source"] = "WES crest at H/H_d = 1, q = C H^1.5, C = 2.18-2.22 (USACE/USBR)"

@@ -38,7 +38,7 @@ class LeanScenes(unittest.TestCase):
                          [e.get("target") for e in full.expectations()])
         self.assertEqual(full.upstream_height, full.bed["weir_height"])
         self.assertEqual(lean_.upstream_height, 0.20)
-        self.assertEqual(lean_.expectations()[0]["weir_height"], 0.20)
+        self.assertEqual(lean_.expectations()[0]["upstream_height"], 0.20)
         self.assertTrue(lean_.has_foam())
 
     def test_lean_pool_starts_at_the_full_scenes_level_and_discharge(self):
