@@ -38,8 +38,8 @@ struct WesOgeeParams {
   double upstreamLength;    // L_u (m), from the apex to the inlet
   double downstreamLength;  // L_d (m), from the apex to the outlet
   // P (m): crest apex above the upstream floor; 0 = H_p. A lean scene's approach may be
-  // shallower than the chute's drop: above P/H_d = 1.33 the WES coefficient no longer
-  // depends on P (USACE HDC 111-3), so the pool below that depth is water nothing scores.
+  // shallower than the chute's drop (README "Lean scenes": P/H_d above 1.33, where the WES
+  // coefficient stops depending on P, and the approach's velocity head at most 1 % of H_d).
   double upstreamHeight = 0.0;
 };
 
@@ -48,8 +48,9 @@ class WesOgee final : public BedCurve {
   enum Joint : std::size_t { kFloorStart, kFaceFoot, kFaceTop, kR3R2, kR2R1, kApex, kTangent, kToe, kApronEnd };
 
   // Throws std::invalid_argument when the parts do not fit: the chute must reach below
-  // the tangent point (H_p > -y_t), the upstream floor below the top of the vertical face (P > 0.136 H_d),
-  // the floor must start upstream of the face and the apron end downstream of the toe.
+  // the tangent point (H_p > -y_t), the upstream floor below the top of the vertical face
+  // (P > 0.136 H_d), the floor must start upstream of the face and the apron end downstream
+  // of the toe.
   explicit WesOgee(const WesOgeeParams& params);
 
   [[nodiscard]] const WesOgeeParams& params() const { return params_; }
