@@ -6,6 +6,7 @@
 #include "wcmps/io/atomic_file.hpp"
 #include "wcmps/io/checkpoint.hpp"
 #include "wcmps/run.hpp"
+#include "wcmps/scene_bed.hpp"
 #include "wcmps/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
@@ -142,9 +143,8 @@ int commandGeometry(const std::vector<std::string>& args) {
   }
   if (!config.mesh) throw wcmps::CaseError(a.file + ": key 'mesh': --blockmesh needs a [mesh] table (cell_size, top)");
   if (cellSize < 0.0) throw po::error("--cell-size must be positive");
-  const double cell = cellSize > 0.0 ? cellSize : config.mesh->cellSize;
-  const double thickness = cellSize > 0.0 ? cell : config.mesh->thickness;
-  wcmps::geometry::writeBlockMeshDict(std::cout, wcmps::geometry::BlockMeshSpec{*config.bed, config.mesh->top, cell, thickness});
+  wcmps::geometry::writeBlockMeshDict(
+      std::cout, wcmps::meshSpecOf(*config.bed, *config.mesh, cellSize));
   return 0;
 }
 

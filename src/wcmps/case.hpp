@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -115,6 +116,11 @@ struct MeshSpec {
   double cellSize = 0.0;   // m, the medium mesh
   double top = 0.0;        // y of the atmosphere patch
   double thickness = 0.0;  // one cell in z
+  // Coarsening (geometry::Coarsening) in units of the cell size, so that it follows
+  // `--cell-size`: the largest cell over the cell size (1: uniform cells), and the x from
+  // which the approach keeps the cell size (-inf: from the inlet).
+  double farCellFactor = 1.0;
+  double fineFrom = -std::numeric_limits<double>::infinity();
 };
 
 struct CaseConfig {

@@ -1,5 +1,6 @@
 #include "wcmps/scene_bed.hpp"
 
+#include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/geometry/hump.hpp"
 #include "wcmps/geometry/wes_ogee.hpp"
 
@@ -42,6 +43,14 @@ void readBed(TableReader t, CaseConfig& c) {
   c.walls.insert(c.walls.begin(), WallSpec{"bed", c.bed->bedPolyline(0.25 * c.spacing).points, true});
 }
 
+geometry::BlockMeshSpec meshSpecOf(const geometry::BedCurve& bed, const MeshSpec& mesh, double cellSizeOverride) {
+  const bool own = !(cellSizeOverride > 0.0);
+  const double cellSize = own ? mesh.cellSize : cellSizeOverride;
+  geometry::BlockMeshSpec spec{bed, mesh.top, cellSize, own ? mesh.thickness : cellSize};
+  spec.coarsening = {mesh.farCellFactor * cellSize, mesh.fineFrom};
+  return spec;
+}
+
 void readMesh(TableReader t, CaseConfig& c) {
   if (!t.has("cell_size")) {
     t.finish();
@@ -53,7 +62,19 @@ void readMesh(TableReader t, CaseConfig& c) {
   m.top = t.number("top");
   if (!(m.top > c.bed->bedHeight(0.0) + m.cellSize)) t.fail("top", "the top of the mesh must lie above the crest");
   m.thickness = t.positive("thickness", m.cellSize);
+  m.farCellFactor = t.number("far_cell_factor", m.farCellFactor);
+  if (!(m.farCellFactor >= 1.0)) t.fail("far_cell_factor", "the largest cell must be at least the cell size (1: uniform)");
+  m.fineFrom = t.number("fine_from", m.fineFrom);
+  if (t.has("fine_from") && !(m.farCellFactor > 1.0)) t.fail("fine_from", "needs far_cell_factor > 1");
   t.finish();
+  if (m.farCellFactor > 1.0) {
+    // The layout is the judge of what it can coarsen (the bed type, where the fine approach starts).
+    try {
+      (void)geometry::blockLayoutOf(meshSpecOf(*c.bed, m, 0.0));
+    } catch (const std::invalid_argument& e) {
+      t.fail("far_cell_factor", std::string("this mesh cannot be coarsened so: ") + e.what());
+    }
+  }
   c.mesh = m;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "wcmps/case.hpp"
+#include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/toml_reader.hpp"
 
 namespace wcmps {
@@ -12,5 +13,9 @@ namespace wcmps {
 void readBed(TableReader table, CaseConfig& c);
 // Reads [mesh] (if present); needs a [bed].
 void readMesh(TableReader table, CaseConfig& c);
+// The blockMesh spec of a [mesh] on `bed`: its cell size and thickness, or with
+// cellSizeOverride > 0 (`wcmps geometry --cell-size`) that size for both; the coarsening
+// scaled with the cell size.
+[[nodiscard]] geometry::BlockMeshSpec meshSpecOf(const geometry::BedCurve& bed, const MeshSpec& mesh, double cellSizeOverride);
 
 }  // namespace wcmps

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <numeric>
 #include <utility>
+#include <vector>
 
 namespace wcmps::geometry {
 namespace {
@@ -75,7 +78,8 @@ TEST_P(BlockLayoutTest, BlocksAreCounterClockwiseAndNearSquare) {
     EXPECT_GT(dx / dy, 0.5) << "block " << i;
     EXPECT_LT(dx / dy, 2.0) << "block " << i;
     EXPECT_GT(std::min(dx, dy), 0.5 * spec.cellSize) << "block " << i;
-    EXPECT_LT(std::max(dx, dy), 2.0 * spec.cellSize) << "block " << i;
+    const double largest = b.x.uniform() && b.y.uniform() ? spec.cellSize : spec.coarsening.farCellSize;
+    EXPECT_LT(std::max(dx, dy), 2.0 * largest) << "block " << i;
   }
 }
 
@@ -102,6 +106,102 @@ TEST_P(BlockLayoutTest, BedSidesAreTheBedPolyline) {
     }
   }
   EXPECT_EQ(at + 1, bed.points.size());
+}
+
+// The cell sizes blockMesh makes of a graded side: per section round(cell fraction x cells)
+// cells in a geometric progression from first to last = expansion, filling its length.
+std::vector<double> cellSizes(double length, const GradedSide& side) {
+  if (side.grading.uniform()) return std::vector<double>(static_cast<std::size_t>(side.cells), length / side.cells);
+  std::vector<double> sizes;
+  for (const auto& s : side.grading.sections) {
+    const long n = std::lround(s.cellFraction * side.cells);
+    const double r = n > 1 ? std::pow(s.expansion, 1.0 / static_cast<double>(n - 1)) : 1.0;
+    double sum = 0.0;
+    for (long k = 0; k < n; ++k) sum += std::pow(r, static_cast<double>(k));
+    for (long k = 0; k < n; ++k) sizes.push_back(s.lengthFraction * length / sum * std::pow(r, static_cast<double>(k)));
+  }
+  return sizes;
+}
+
+TEST(GradedSide, UniformWhenTheFarCellIsNoLarger) {
+  const GradedSide side = gradedSide(0.1, 0.005, 0.005, true);
+  EXPECT_EQ(side.cells, 20);
+  EXPECT_TRUE(side.grading.uniform());
+}
+
+// From 4 to 120 cells long: the fine end's cell is the cell size, no two neighbours differ
+// by more than kCellGrowth, no cell exceeds one growth step past the far size, and the
+// sections' cells are whole and fill the side.
+TEST(GradedSide, GrowsFromTheFineEndByAtMostTheGrowthUpToTheFarCell) {
+  const double fine = 0.005;
+  const double far = 0.015;
+  for (const bool fineAtStart : {true, false})
+    for (double length = 4 * fine; length < 120 * fine; length += 0.37 * fine) {
+      const GradedSide side = gradedSide(length, fine, far, fineAtStart);
+      double cellSum = 0.0;
+      for (const auto& s : side.grading.sections) {
+        EXPECT_NEAR(s.cellFraction * side.cells, std::round(s.cellFraction * side.cells), 1e-9) << length;
+        cellSum += s.cellFraction;
+      }
+      if (!side.grading.uniform()) EXPECT_NEAR(cellSum, 1.0, 1e-12) << length;
+      std::vector<double> sizes = cellSizes(length, side);
+      ASSERT_EQ(sizes.size(), static_cast<std::size_t>(side.cells)) << length;
+      if (!fineAtStart) std::reverse(sizes.begin(), sizes.end());
+      EXPECT_NEAR(std::accumulate(sizes.begin(), sizes.end(), 0.0), length, 1e-12) << length;
+      EXPECT_NEAR(sizes.front(), fine, 1e-9) << length;
+      for (std::size_t i = 1; i < sizes.size(); ++i) {
+        EXPECT_LE(sizes[i] / sizes[i - 1], kCellGrowth + 1e-9) << length << " cell " << i;
+        EXPECT_GE(sizes[i] / sizes[i - 1], 1.0 - 1e-9) << length << " cell " << i;
+      }
+      EXPECT_LE(sizes.back(), kCellGrowth * far) << length;
+      if (length > 40 * fine) EXPECT_GT(sizes.back(), far / kCellGrowth) << length;
+    }
+}
+
+TEST(GradedSide, JoinedSidesKeepTheirCellsAndLengths) {
+  const GradedSide coarse = gradedSide(0.25, 0.005, 0.015, false);
+  const GradedSide fine{60, {}};
+  const GradedSide both = joined({{0.25, coarse}, {0.3, fine}});
+  EXPECT_EQ(both.cells, coarse.cells + 60);
+  const std::vector<double> sizes = cellSizes(0.55, both);
+  const std::vector<double> first = cellSizes(0.25, coarse);
+  ASSERT_EQ(sizes.size(), first.size() + 60);
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_NEAR(sizes[i], first[i], 1e-12) << i;
+  for (std::size_t i = first.size(); i < sizes.size(); ++i) EXPECT_NEAR(sizes[i], 0.005, 1e-12) << i;
+}
+
+// The lean ogee's coarsening changes only the pool block's rows and the two upstream
+// blocks' columns: the crest, chute and air blocks are those of the uniform layout.
+TEST(WesOgeeLayout, CoarseningTouchesOnlyThePoolAndTheApproach) {
+  const WesOgee lean(test::ogee60Lean());
+  const BlockLayout uniform = lean.blockLayout(0.15, 0.005, 0.00125, {});
+  const BlockLayout coarse = lean.blockLayout(0.15, 0.005, 0.00125, Coarsening{0.015, -0.35});
+  ASSERT_EQ(uniform.blocks.size(), coarse.blocks.size());
+  EXPECT_EQ(uniform.vertices, coarse.vertices);
+  EXPECT_LT(coarse.blocks[0].ny, uniform.blocks[0].ny);
+  EXPECT_LT(coarse.blocks[0].nx, uniform.blocks[0].nx);
+  EXPECT_FALSE(coarse.blocks[0].y.uniform());
+  EXPECT_TRUE(coarse.blocks[1].y.uniform());
+  ASSERT_EQ(coarse.blocks[0].x.sections.size(), coarse.blocks[1].x.sections.size());  // one shared side
+  for (std::size_t i = 0; i < coarse.blocks[0].x.sections.size(); ++i)
+    EXPECT_EQ(coarse.blocks[0].x.sections[i].lengthFraction, coarse.blocks[1].x.sections[i].lengthFraction);
+  for (std::size_t b = 2; b < coarse.blocks.size(); ++b) {
+    EXPECT_EQ(coarse.blocks[b].nx, uniform.blocks[b].nx) << b;
+    EXPECT_EQ(coarse.blocks[b].ny, uniform.blocks[b].ny) << b;
+    EXPECT_TRUE(coarse.blocks[b].x.uniform() && coarse.blocks[b].y.uniform()) << b;
+  }
+  EXPECT_LT(coarse.cellCount(), 0.85 * uniform.cellCount());
+  // The approach keeps the cell size from fineFromX on.
+  const auto& x = coarse.blocks[0].x.sections;
+  EXPECT_EQ(x.back().expansion, 1.0);
+  const auto& v = coarse.vertices;
+  const double length = ((v[1] - v[0]).x() + (v[2] - v[3]).x() + (v[5] - v[4]).x()) / 3.0;  // the upstream sides' mean
+  EXPECT_NEAR(x.back().lengthFraction * length, length - (-0.35 - lean.xMin()), 1e-12);  // from x = -0.35 on
+  EXPECT_NEAR(x.back().lengthFraction * length / (x.back().cellFraction * coarse.blocks[0].nx), 0.005, 0.005 * 0.02);
+  // The hump has no such layout.
+  EXPECT_THROW((void)Hump().blockLayout(0.8, 0.03, 0.0075, Coarsening{0.09, -1.0}), std::invalid_argument);
+  // Nor an approach fine from downstream of the face.
+  EXPECT_THROW((void)lean.blockLayout(0.15, 0.005, 0.00125, Coarsening{0.015, -0.01}), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BlockLayoutTest, ::testing::ValuesIn(test::meshCases()),

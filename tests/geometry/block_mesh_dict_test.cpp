@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <regex>
 #include <sstream>
@@ -43,7 +44,10 @@ TEST_P(BlockMeshDictTest, HasTheFivePatchesWithTheirTypes) {
 
 TEST_P(BlockMeshDictTest, CountsMatchTheLayout) {
   EXPECT_EQ(occurrences(text, "hex ("), layout.blocks.size());
-  EXPECT_EQ(occurrences(text, "simpleGrading (1 1 1)"), layout.blocks.size());
+  EXPECT_EQ(occurrences(text, ") simpleGrading ("), layout.blocks.size());
+  const auto uniform = std::count_if(layout.blocks.begin(), layout.blocks.end(),
+                                     [](const auto& blk) { return blk.x.uniform() && blk.y.uniform(); });
+  EXPECT_EQ(occurrences(text, "simpleGrading (1 1 1)"), static_cast<std::size_t>(uniform));
   EXPECT_EQ(occurrences(text, "polyLine "), 2 * layout.edges.size());  // back and front
   const auto n = layout.vertices.size();
   EXPECT_NE(text.find(" // " + std::to_string(2 * n - 1) + "\n"), std::string::npos);
@@ -52,6 +56,19 @@ TEST_P(BlockMeshDictTest, CountsMatchTheLayout) {
   std::size_t sides = 0;
   for (const auto& p : layout.patches) sides += p.sides.size();
   EXPECT_EQ(occurrences(text, "            ("), sides + 2 * layout.blocks.size());
+}
+
+// A graded direction is printed as blockMesh's multi-section grading, x then y, z uniform.
+TEST(BlockMeshDict, PrintsMultiSectionGrading) {
+  BlockLayout layout;
+  layout.vertices = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}};
+  layout.blocks = {{{0, 1, 2, 3}, 10, 4, {{{0.25, 0.5, 1.0}, {0.75, 0.5, 3.0}}}, {}}};
+  std::ostringstream out;
+  writeBlockMeshDict(out, layout, 0.1);
+  EXPECT_NE(out.str().find("(10 4 1) simpleGrading (((0.250000000 0.500000000 1.000000000)"
+                           "(0.750000000 0.500000000 3.000000000)) 1 1)\n"),
+            std::string::npos)
+      << out.str();
 }
 
 TEST_P(BlockMeshDictTest, IsByteForByteReproducible) {

@@ -159,7 +159,7 @@ TEST(WesOgee, ShallowApproachMovesOnlyTheUpstreamFloor) {
   for (double x : {-0.01, 0.0, 0.05, 0.2, 0.5}) EXPECT_DOUBLE_EQ(lean.bedHeight(x), full.bedHeight(x)) << x;
   EXPECT_NEAR(lean.bedHeight(-0.3), -0.1, 1e-15);
   // the VOF layout follows: its floor vertices are the moved joints
-  const BlockLayout layout = lean.blockLayout(0.15, 0.005, 0.001);
+  const BlockLayout layout = lean.blockLayout(0.15, 0.005, 0.001, {});
   EXPECT_NEAR(layout.vertices[0].y(), -0.1, 1e-15);
   EXPECT_NEAR(layout.vertices[1].y(), -0.1, 1e-15);
 }

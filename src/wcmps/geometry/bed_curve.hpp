@@ -52,8 +52,10 @@ class BedCurve {
   [[nodiscard]] Polyline bedPolyline(double maxSegment, std::size_t fromJoint, std::size_t toJoint) const;
 
   // The fluid domain above the bed up to y = yTop, over [xMin, xMax], as blocks whose
-  // cells are about cellSize square; curved sides sampled with maxSegment.
-  [[nodiscard]] virtual BlockLayout blockLayout(double yTop, double cellSize, double maxSegment) const = 0;
+  // cells are about cellSize square, except where `coarsening` lets them grow (a bed type
+  // that cannot grade its layout throws std::invalid_argument); curved sides sampled with
+  // maxSegment.
+  [[nodiscard]] virtual BlockLayout blockLayout(double yTop, double cellSize, double maxSegment, const Coarsening& coarsening) const = 0;
 
  protected:
   BedCurve() = default;

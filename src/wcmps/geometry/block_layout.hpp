@@ -9,20 +9,63 @@
 
 #include <array>
 #include <initializer_list>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wcmps::geometry {
 
+// Cell sizes along one direction of a block (blockMesh's multi-section grading): sections
+// from the block's local origin side, each a fraction of the side's length and of its cells
+// and the ratio of its last cell to its first. No sections: uniform cells.
+struct Grading {
+  struct Section {
+    double lengthFraction;
+    double cellFraction;
+    double expansion;
+  };
+  std::vector<Section> sections;
+
+  [[nodiscard]] bool uniform() const { return sections.empty(); }
+};
+
+// The cells of a side of `length` that are `fine` at one end and grow by kCellGrowth per
+// cell towards the other, up to `far`, then stay at `far`: their number and grading.
+// fineAtStart: the fine end is the side's start (its local origin). far <= fine: uniform
+// cells of about `fine`, the count cellsAlong gives.
+struct GradedSide {
+  int cells;
+  Grading grading;
+};
+// Neighbouring cells differ by at most 20 %, the usual limit for a smooth FV mesh.
+inline constexpr double kCellGrowth = 1.2;
+[[nodiscard]] GradedSide gradedSide(double length, double fine, double far, bool fineAtStart);
+
+// Where a layout may use cells larger than its cell size: in the water and air that no
+// scored line reads (the lean scenes' VOF meshes).
+struct Coarsening {
+  double farCellSize = 0.0;  // m, the largest cell; not above the cell size: uniform cells
+  // Upstream of this x the approach's cells grow towards the inlet.
+  double fineFromX = -std::numeric_limits<double>::infinity();
+
+  [[nodiscard]] bool none(double cellSize) const { return !(farCellSize > cellSize); }
+};
+
+// Sides of given lengths and gradings laid end to end as one side: its cells and grading.
+[[nodiscard]] GradedSide joined(std::initializer_list<std::pair<double, GradedSide>> parts);
+
 struct BlockLayout {
   // Corners counter-clockwise seen from +z, starting at the block's local origin, so that
   // corners[0] -> corners[1] is the block's local x direction; nx cells along it and ny
-  // along corners[1] -> corners[2]. Opposite sides share a count, and so must the two
-  // blocks on either side of an internal side.
+  // along corners[1] -> corners[2]. Opposite sides share a count and a grading, and so
+  // must the two blocks on either side of an internal side.
   struct Block {
     std::array<int, 4> corners;
     int nx;
     int ny;
+    Grading x{};
+    Grading y{};
   };
   // A curved side between two vertices: the polyline strictly between them.
   struct Edge {

@@ -49,6 +49,16 @@ const char* const kBanner =
     "// still reads but warns about.)\n"
     "scale 1;\n\n";
 
+// One direction of simpleGrading: 1 for uniform cells, else blockMesh's multi-section form
+// ((length-fraction cell-fraction expansion) ...).
+std::string gradingOf(const Grading& g) {
+  if (g.uniform()) return "1";
+  std::string text = "(";
+  for (const auto& s : g.sections)
+    text += "(" + number(s.lengthFraction) + ' ' + number(s.cellFraction) + ' ' + number(s.expansion) + ")";
+  return text + ")";
+}
+
 void writeFace(std::ostream& out, int a, int b, int c, int d) {
   out << "            (" << a << ' ' << b << ' ' << c << ' ' << d << ")\n";
 }
@@ -61,7 +71,7 @@ void writePatchHeader(std::ostream& out, const std::string& name, const std::str
 BlockLayout blockLayoutOf(const BlockMeshSpec& spec) {
   if (!(spec.cellSize > 0.0)) throw std::invalid_argument("BlockMeshSpec: cell size must be > 0");
   const double segment = spec.edgeSegment > 0.0 ? spec.edgeSegment : 0.25 * spec.cellSize;
-  return spec.bed.blockLayout(spec.yTop, spec.cellSize, segment);
+  return spec.bed.blockLayout(spec.yTop, spec.cellSize, segment, spec.coarsening);
 }
 
 void writeBlockMeshDict(std::ostream& out, const BlockMeshSpec& spec) {
@@ -85,7 +95,8 @@ void writeBlockMeshDict(std::ostream& target, const BlockLayout& layout, double 
   for (const auto& b : layout.blocks) {
     const auto& c = b.corners;
     out << "    hex (" << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << ' ' << c[0] + n << ' ' << c[1] + n << ' '
-        << c[2] + n << ' ' << c[3] + n << ") (" << b.nx << ' ' << b.ny << " 1) simpleGrading (1 1 1)\n";
+        << c[2] + n << ' ' << c[3] + n << ") (" << b.nx << ' ' << b.ny << " 1) simpleGrading (" << gradingOf(b.x) << ' '
+        << gradingOf(b.y) << " 1)\n";
   }
 
   out << ");\n\nedges\n(\n";

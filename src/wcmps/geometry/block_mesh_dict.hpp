@@ -22,6 +22,7 @@ struct BlockMeshSpec {
   double cellSize;           // target cell size, dx = dy, m
   double thickness;          // extent in z of the one cell layer, m
   double edgeSegment = 0.0;  // longest chord of curved edges; <= 0: cellSize / 4
+  Coarsening coarsening{};   // none: cells of cellSize everywhere
 };
 
 // The layout the writer prints (the bed's layout for the spec's sizes).

@@ -24,7 +24,9 @@ Hump::Hump(const HumpParams& params) : params_(params) {
   setPieces(std::move(pieces));
 }
 
-BlockLayout Hump::blockLayout(double yTop, double cellSize, double maxSegment) const {
+BlockLayout Hump::blockLayout(double yTop, double cellSize, double maxSegment, const Coarsening& coarsening) const {
+  // The curved beds' lines run the whole channel: no water there is unscored.
+  if (!coarsening.none(cellSize)) throw std::invalid_argument("Hump::blockLayout: the hump's mesh is not coarsened");
   if (!(yTop > params_.height)) throw std::invalid_argument("Hump::blockLayout: the top must be above the crest");
   const Polyline bed = bedPolyline(maxSegment);
   // Mean bed level by the trapezoidal rule on the bed polyline.

@@ -37,7 +37,7 @@ class Hump final : public BedCurve {
   // the one vertical count is chosen for the mean column height; with yTop = 0.8 m the
   // cells are about 0.7 (over the crest, where the flow is thinnest) to 1.1 (over the
   // reaches) times as tall as wide.
-  [[nodiscard]] BlockLayout blockLayout(double yTop, double cellSize, double maxSegment) const override;
+  [[nodiscard]] BlockLayout blockLayout(double yTop, double cellSize, double maxSegment, const Coarsening& coarsening) const override;
 
  private:
   HumpParams params_;

@@ -72,7 +72,7 @@ class WesOgee final : public BedCurve {
   // up, and a horizontal side at y_t to the outlet splits the downstream region into an
   // upper block and a lower one whose left side is the chute and bottom the apron, so
   // that the tall weir (H_p up to 7.5 H_d) does not stretch the cells of the upper layer.
-  [[nodiscard]] BlockLayout blockLayout(double yTop, double cellSize, double maxSegment) const override;
+  [[nodiscard]] BlockLayout blockLayout(double yTop, double cellSize, double maxSegment, const Coarsening& coarsening) const override;
 
  private:
   WesOgeeParams params_;

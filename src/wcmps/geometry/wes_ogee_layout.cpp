@@ -10,8 +10,15 @@
 // B0's right side, and the fluid angle at K (180 degrees, split as about 59/61/61) is
 // far better shared than at the face top itself, where the bed is vertical and B2 would
 // get a zero angle.
+//
+// Coarsening (the lean scenes): B0's cells grow from the cell size at K's level towards the
+// floor, and B0's and B1's from x = fineFromX towards the inlet: the pool and the approach
+// upstream of the head gauge move at a few per cent of the crest's speed. B1's air is not
+// coarsened: its rows run on through B2 and B3 (one count across the dividers), where the
+// nappe needs them.
 #include "wcmps/geometry/wes_ogee.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,7 +29,7 @@ std::vector<Vec2> interiorOf(const Polyline& line) { return {line.points.begin()
 double headingOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 }  // namespace
 
-BlockLayout WesOgee::blockLayout(double yTop, double cellSize, double maxSegment) const {
+BlockLayout WesOgee::blockLayout(double yTop, double cellSize, double maxSegment, const Coarsening& coarsening) const {
   if (!(yTop > 0.0)) throw std::invalid_argument("WesOgee::blockLayout: the top must be above the crest apex (y = 0)");
   const double pi = std::acos(-1.0);
   const Vec2 k = joint(kR3R2);
@@ -46,15 +53,29 @@ BlockLayout WesOgee::blockLayout(double yTop, double cellSize, double maxSegment
   layout.vertices = {joint(kFloorStart), joint(kFaceFoot), k,  {xMin(), k.y()}, {xMin(), yTop}, kTop,
                      t,                  tTop,             joint(kToe), joint(kApronEnd), {xMax(), t.y()}, {xMax(), yTop}};
   const auto& v = layout.vertices;
-  const int nxUp = cellsAlong({v[1].x() - v[0].x(), v[2].x() - v[3].x(), v[5].x() - v[4].x()}, cellSize);
-  const int nyLow = cellsAlong({v[3].y() - v[0].y(), faceSide.length()}, cellSize);
+  GradedSide up{cellsAlong({v[1].x() - v[0].x(), v[2].x() - v[3].x(), v[5].x() - v[4].x()}, cellSize), {}};
+  GradedSide low{cellsAlong({v[3].y() - v[0].y(), faceSide.length()}, cellSize), {}};
+  if (!coarsening.none(cellSize)) {
+    const double far = coarsening.farCellSize;
+    low = gradedSide(0.5 * (v[3].y() - v[0].y() + faceSide.length()), cellSize, far, /*fineAtStart=*/false);
+    if (coarsening.fineFromX > xMin()) {
+      if (!(coarsening.fineFromX < std::min({v[1].x(), v[2].x(), v[5].x()}) - cellSize))
+        throw std::invalid_argument("WesOgee::blockLayout: the fine approach must start upstream of the face");
+      const double length = ((v[1].x() - v[0].x()) + (v[2].x() - v[3].x()) + (v[5].x() - v[4].x())) / 3.0;
+      const double coarse = coarsening.fineFromX - xMin();
+      up = joined({{coarse, gradedSide(coarse, cellSize, far, /*fineAtStart=*/false)},
+                   {length - coarse, GradedSide{cellsAlong({length - coarse}, cellSize), {}}}});
+    }
+  }
+  const int nxUp = up.cells;
+  const int nyLow = low.cells;
   const int nyTop = cellsAlong({yTop - k.y(), dividerK.length(), dividerT.length(), yTop - t.y()}, cellSize);
   const int nxCrest = cellsAlong({crestSide.length(), tTop.x() - kTop.x()}, cellSize);
   const int nxDown = cellsAlong({xMax() - t.x(), xMax() - tTop.x(), xMax() - v[8].x()}, cellSize);
   const int nyChute = cellsAlong({(t - v[8]).norm(), t.y() - v[9].y()}, cellSize);
 
-  layout.blocks = {{{0, 1, 2, 3}, nxUp, nyLow},
-                   {{3, 2, 5, 4}, nxUp, nyTop},
+  layout.blocks = {{{0, 1, 2, 3}, nxUp, nyLow, up.grading, low.grading},
+                   {{3, 2, 5, 4}, nxUp, nyTop, up.grading, {}},
                    {{2, 6, 7, 5}, nxCrest, nyTop},
                    {{6, 10, 11, 7}, nxDown, nyTop},
                    {{8, 9, 10, 6}, nxDown, nyChute}};
