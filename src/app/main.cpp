@@ -5,6 +5,7 @@
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
 #include "wcmps/io/checkpoint.hpp"
+#include "wcmps/resolved_case.hpp"
 #include "wcmps/run.hpp"
 #include "wcmps/scene_bed.hpp"
 #include "wcmps/scene_builder.hpp"

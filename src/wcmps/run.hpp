@@ -1,5 +1,5 @@
 // A whole run of a case: particles laid out, the solver stepped to the end time,
-// output every interval, probes, summary.json, and the run's status, which the driver
+// output every interval, probes, summary.json (io/run_summary.hpp), and the run's status, which the driver
 // reports as an exit code (exit_code.hpp).
 #pragma once
 
@@ -35,9 +35,6 @@ struct RunResult {
 };
 
 [[nodiscard]] ExitCode exitCode(RunStatus s) noexcept;
-
-// Everything `wcmps check` prints: counts by kind, dl, r_e, n0, lambda, c0, dt and its bound.
-[[nodiscard]] std::string describeResolvedCase(const CaseConfig& config, const Particles& ps);
 
 RunResult runCase(const CaseConfig& config, const RunOptions& options);
 

@@ -1,0 +1,47 @@
+#include "wcmps/resolved_case.hpp"
+
+#include "wcmps/operator_constants.hpp"
+#include "wcmps/time_step.hpp"
+
+#include <sstream>
+
+namespace wcmps {
+
+std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
+  const OperatorConstants k = operatorConstants(c);
+  const TimeStep dt = chooseTimeStep(c.timeControl, c.spacing, c.eos.c0, FlowMaxima{ps.largestFluidSpeed(), c.viscosity, 0.0});
+  std::ostringstream out;
+  out.precision(6);
+  out << "case            " << c.name << " (" << c.file.string() << ")\n";
+  out << "particles       " << ps.size() << " total:";
+  for (Kind kind : {Kind::Fluid, Kind::Wall, Kind::Dummy, Kind::InflowBuffer, Kind::InflowFixed, Kind::Storage})
+    if (kind <= Kind::Dummy || ps.count(kind) > 0) out << ' ' << kindName(kind) << ' ' << ps.count(kind);
+  out << "\nspacing dl      " << c.spacing << " m\n";
+  out << "r_e             " << c.reDensity << " dl = " << k.reDensity << " m (number density, gradient); "
+      << c.reLaplacian << " dl = " << k.reLaplacian << " m (Laplacian)\n";
+  out << "n0              " << k.density.n0 << " (r_e density), " << k.laplacian.n0 << " (r_e Laplacian)\n";
+  out << "lambda          " << k.laplacian.lambda << " m^2 = " << k.laplacian.lambda / (c.spacing * c.spacing) << " dl^2\n";
+  out << "dummy layers    " << c.dummyLayers << "\n";
+  out << "beta            " << c.pressure.beta << "\n";
+  out << "c0              " << c.eos.c0 << " m/s";
+  if (c.uMax) out << " (u_max " << *c.uMax << " m/s x ratio " << c.soundSpeedRatio.value_or(10.0) << ")";
+  out << "\nEOS stiffness   " << c.eos.stiffness() << " Pa (gamma " << c.eos.gamma << ")\n";
+  out << "dt              " << dt.dt << " s, set by the " << boundName(dt.bound) << " bound (Courant "
+      << c.timeControl.courant << " on "
+      << (c.timeControl.courantSpeed == CourantSpeed::Sound ? "c0" : "c0 + |u|max") << ")\n";
+  out << "turbulence      " << (c.sps ? "Smagorinsky SPS, C_s = " + std::to_string(c.smagorinsky) : std::string("none")) << "\n";
+  if (c.inlet.type != InletType::None)
+    out << "inlet           " << (c.inlet.type == InletType::Buffer ? "buffer zone" : "fixed particles") << " at x = " << c.inlet.x
+        << ", " << c.inlet.layers << " layers, "
+        << (c.inlet.mode == InletMode::Discharge ? "discharge q = " + std::to_string(c.inlet.discharge) + " m^2/s, depth free"
+                                                  : "depth " + std::to_string(c.inlet.depth) + " m, velocity " + std::to_string(c.inlet.velocity) + " m/s")
+        << "\n";
+  if (c.outlet.type != OutletType::None)
+    out << "outlet          " << (c.outlet.type == OutletType::Free ? "free outflow past x = " : "depth-controlled wall at x = ") << c.outlet.x
+        << "\n";
+  out << "end time        " << c.endTime << " s, output every " << c.outputInterval << " s, probes every "
+      << c.probeInterval << " s\n";
+  return out.str();
+}
+
+}  // namespace wcmps
