@@ -1,14 +1,14 @@
 // The `wcmps` driver: run, check (and, with the scenes, geometry) a case file.
 // Exit codes: wcmps/exit_code.hpp (a storage pool found too small during the run is
 // bad input too, its output so far kept).
-#include "wcmps/case_loader.hpp"
+#include "wcmps/case/case_loader.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
 #include "wcmps/io/checkpoint.hpp"
-#include "wcmps/resolved_case.hpp"
+#include "wcmps/case/resolved_case.hpp"
 #include "wcmps/run.hpp"
-#include "wcmps/scene_bed.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_bed.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <omp.h>

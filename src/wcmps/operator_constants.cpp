@@ -1,6 +1,6 @@
 #include "wcmps/operator_constants.hpp"
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 
 namespace wcmps {
 

@@ -6,7 +6,7 @@
 #include "wcmps/io/progress_line.hpp"
 #include "wcmps/io/run_summary.hpp"
 #include "wcmps/io/vtk_output.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>

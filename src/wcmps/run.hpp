@@ -3,7 +3,7 @@
 // reports as an exit code (exit_code.hpp).
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 #include "wcmps/exit_code.hpp"
 #include "wcmps/solver.hpp"
 

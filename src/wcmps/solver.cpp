@@ -5,7 +5,7 @@
 #include "wcmps/physics/pressure_term.hpp"
 #include "wcmps/physics/surface_tension_clip.hpp"
 #include "wcmps/physics/wall_pressure.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 
 #include <omp.h>
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "wcmps/boundaries/open_boundaries.hpp"
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/particles.hpp"

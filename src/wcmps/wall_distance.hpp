@@ -5,7 +5,7 @@
 // scan was 44 % of a spillway run's time).
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 
 #include <memory>
 #include <vector>

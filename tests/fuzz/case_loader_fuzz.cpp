@@ -1,7 +1,7 @@
 // libFuzzer target for the case loader: any byte string must either load or be
 // refused with a CaseError (exit code 2 in the driver); nothing else may escape,
 // crash or trip the sanitizers. Built by scripts/fuzz (clang), not by scripts/test.
-#include "wcmps/case_loader.hpp"
+#include "wcmps/case/case_loader.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -2,7 +2,7 @@
 // the far wall, the front (the largest x of any fluid particle) grows monotonically
 // and never outruns the dry-bed Ritter front x = L + 2 sqrt(g H) t.
 #include "test_support.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

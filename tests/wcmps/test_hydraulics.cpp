@@ -18,7 +18,7 @@
 #include "test_support.hpp"
 #include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/io/probe_writer.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

@@ -24,7 +24,7 @@
 // interior points 0.2 ... 0.8 m agreed within 0.5 % (3758 ... 3863 Pa; rho g h = 3777).
 #include "test_support.hpp"
 #include "wcmps/interpolation.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

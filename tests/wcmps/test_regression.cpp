@@ -20,7 +20,7 @@
 // the EOS exponent or the gradient form moves positions by 1e-6 m and pressures by
 // 1 Pa or more within these runs).
 #include "test_support.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // the bed (n/n0 within 3 % of 1 at rest); a few hundred steps of each scene run.
 #include "test_support.hpp"
 #include "wcmps/operators.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

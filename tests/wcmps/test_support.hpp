@@ -2,7 +2,7 @@
 // scratch directories.
 #pragma once
 
-#include "wcmps/case_loader.hpp"
+#include "wcmps/case/case_loader.hpp"
 
 #include <array>
 #include <cstdio>

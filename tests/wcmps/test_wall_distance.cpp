@@ -2,8 +2,8 @@
 // over every segment (fluidSideDistance), on the scenes with the most wall
 // segments and on a sharp-cornered tank, at random points near and far from walls.
 #include "test_support.hpp"
-#include "wcmps/case_loader.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/case_loader.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/wall_distance.hpp"
 
 #include <gtest/gtest.h>

@@ -24,7 +24,7 @@
 #pragma once
 
 #include "wcmps/boundaries/storage_pool.hpp"
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 
 #include <memory>
 #include <vector>

@@ -8,7 +8,7 @@
 #pragma once
 
 #include "wcmps/boundaries/storage_pool.hpp"
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 
 namespace wcmps {
 

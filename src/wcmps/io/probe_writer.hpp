@@ -4,7 +4,7 @@
 // dl/2). Empty cells where no fluid is near.
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 #include "wcmps/interpolation.hpp"
 
 #include <filesystem>

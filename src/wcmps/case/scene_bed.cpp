@@ -1,4 +1,4 @@
-#include "wcmps/scene_bed.hpp"
+#include "wcmps/case/scene_bed.hpp"
 
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/geometry/hump.hpp"

@@ -1,4 +1,4 @@
-#include "wcmps/resolved_case.hpp"
+#include "wcmps/case/resolved_case.hpp"
 
 #include "wcmps/operator_constants.hpp"
 #include "wcmps/time_step.hpp"

@@ -3,7 +3,7 @@
 // unknown keys, fluid inside the walls, r_e > dl, the particle count.
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 #include "wcmps/io/toml_reader.hpp"
 
 #include <string>

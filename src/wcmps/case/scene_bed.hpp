@@ -3,7 +3,7 @@
 // generator (the bed becomes the first wall) and the blockMesh writer.
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/toml_reader.hpp"
 

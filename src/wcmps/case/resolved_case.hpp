@@ -2,7 +2,7 @@
 // dt and its bound, the turbulence, the open boundaries and the output times.
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 #include "wcmps/particles.hpp"
 
 #include <string>

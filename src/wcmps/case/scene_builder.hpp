@@ -13,7 +13,7 @@
 //  - the open boundaries add their inlet layers and the storage pool (boundaries/).
 #pragma once
 
-#include "wcmps/case.hpp"
+#include "wcmps/case/case.hpp"
 #include "wcmps/geometry/polyline.hpp"
 #include "wcmps/particles.hpp"
 

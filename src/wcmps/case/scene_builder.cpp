@@ -1,4 +1,4 @@
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_builder.hpp"
 
 #include "wcmps/boundaries/open_boundaries.hpp"
 

@@ -1,8 +1,8 @@
-#include "wcmps/case_loader.hpp"
+#include "wcmps/case/case_loader.hpp"
 
 #include "wcmps/boundaries/outflow.hpp"
-#include "wcmps/scene_bed.hpp"
-#include "wcmps/scene_builder.hpp"
+#include "wcmps/case/scene_bed.hpp"
+#include "wcmps/case/scene_builder.hpp"
 
 #include <cmath>
 #include <filesystem>
