@@ -14,7 +14,7 @@ std::string_view boundName(TimeStepBound b) noexcept {
   return "unknown";
 }
 
-TimeStep chooseTimeStep(const TimeStepControl& control, double spacing, double c0, const FlowMaxima& flow) {
+TimeStep chooseTimeStep(const TimeStepSettings& control, double spacing, double c0, const FlowMaxima& flow) {
   const double speed = control.courantSpeed == CourantSpeed::SoundPlusFlow ? c0 + flow.speed : c0;
   TimeStep best{control.courant * spacing / speed, TimeStepBound::Courant};
   auto consider = [&](double dt, TimeStepBound bound) {

@@ -19,7 +19,7 @@ enum class TimeStepBound { Courant, Viscous, Acceleration, Cap };
 enum class CourantSpeed { Sound, SoundPlusFlow };
 
 // The defaults of [time] live here (the case loader reads them back).
-struct TimeStepControl {
+struct TimeStepSettings {
   // 0.5 on c0 + |u|_max: the largest the paper allows, measured stable on the battery
   // and the dam break (mpsCases/README.md, "The time step").
   double courant = 0.5;
@@ -29,8 +29,8 @@ struct TimeStepControl {
   double maxDt = 1.0e-3;
 
   // The paper's scheme: eq. (21) as written, C = 0.2.
-  [[nodiscard]] static TimeStepControl paper() noexcept {
-    TimeStepControl c;
+  [[nodiscard]] static TimeStepSettings paper() noexcept {
+    TimeStepSettings c;
     c.courant = 0.2;
     c.courantSpeed = CourantSpeed::Sound;
     return c;
@@ -49,6 +49,6 @@ struct TimeStep {
   TimeStepBound bound = TimeStepBound::Courant;
 };
 
-[[nodiscard]] TimeStep chooseTimeStep(const TimeStepControl& control, double spacing, double c0, const FlowMaxima& flow);
+[[nodiscard]] TimeStep chooseTimeStep(const TimeStepSettings& control, double spacing, double c0, const FlowMaxima& flow);
 
 }  // namespace wcmps

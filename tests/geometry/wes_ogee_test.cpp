@@ -13,7 +13,7 @@ using J = WesOgee::Joint;
 
 struct Case {
   const char* name;
-  WesOgeeParams params;
+  WesOgeeSpec params;
   double specTangentX;  // method §5, in H_d, rounded as printed there
   double specTangentY;  // downward, in H_d
 };

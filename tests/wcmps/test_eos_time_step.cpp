@@ -36,7 +36,7 @@ TEST(Sps, SmagorinskyOfSimpleShear) {
 }
 
 TEST(TimeStep, EachBoundWhenItIsTightest) {
-  TimeStepControl c = TimeStepControl::paper();  // C = 0.2 on c0, viscous 0.125, acceleration 0.25
+  TimeStepSettings c = TimeStepSettings::paper();  // C = 0.2 on c0, viscous 0.125, acceleration 0.25
   c.maxDt = 1.0;
   const double dl = 0.01, c0 = 20.0;
   auto dt = chooseTimeStep(c, dl, c0, {2.0, 1e-6, 0.0});
@@ -53,7 +53,7 @@ TEST(TimeStep, EachBoundWhenItIsTightest) {
 }
 
 TEST(TimeStep, TheDefaultCourantBoundCountsTheFlowSpeed) {
-  TimeStepControl c;
+  TimeStepSettings c;
   ASSERT_EQ(c.courantSpeed, CourantSpeed::SoundPlusFlow);
   const double dl = 0.01, c0 = 20.0;
   const TimeStep still = chooseTimeStep(c, dl, c0, {0.0, 1e-6, 0.0});

@@ -1,5 +1,9 @@
 // A scene as the solver sees it, typed and validated: what mpsCases/*.toml holds
 // (documented key by key in mpsCases/README.md). SI units throughout.
+//
+// Names: a *Spec says what is there (a wall, an inlet, an outlet, a bed, a mesh); a
+// *Settings says how a piece of the physics runs (pressure, viscosity, wall law, shifting,
+// time step); CaseConfig is the whole case.
 #pragma once
 
 #include "wcmps/geometry/bed_curve.hpp"
@@ -168,7 +172,7 @@ struct CaseConfig {
   static constexpr double kDefaultSoundSpeedRatio = 10.0;  // c0 = 10 u_max (method §3)
 
   // time
-  TimeStepControl timeControl;
+  TimeStepSettings timeControl;
   double endTime = 0.0;
   double outputInterval = 0.0;
   double probeInterval = 0.0;

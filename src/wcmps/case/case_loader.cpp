@@ -135,7 +135,7 @@ void readEos(TableReader t, CaseConfig& c) {
 
 void readTime(TableReader t, CaseConfig& c) {
   c.endTime = t.positive("end_time");
-  const TimeStepControl defaults = c.scheme == Scheme::Paper ? TimeStepControl::paper() : TimeStepControl{};
+  const TimeStepSettings defaults = c.scheme == Scheme::Paper ? TimeStepSettings::paper() : TimeStepSettings{};
   c.timeControl.courant = t.positive("courant", defaults.courant);
   if (c.timeControl.courant > 10.0) t.fail("courant", "a Courant number above 10 is not a time step");
   c.timeControl.courantSpeed = choice(t, "courant_speed", defaults.courantSpeed,

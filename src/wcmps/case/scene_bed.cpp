@@ -16,7 +16,7 @@ void readBed(TableReader t, CaseConfig& c) {
   const std::string type = t.string("type", std::nullopt, {"wes_ogee", "hump"});
   try {
     if (type == "wes_ogee") {
-      geometry::WesOgeeParams p{};
+      geometry::WesOgeeSpec p{};
       p.designHead = t.positive("design_head");
       p.weirHeight = t.positive("weir_height");
       p.upstreamHeight = t.positive("upstream_height", p.weirHeight);
@@ -26,7 +26,7 @@ void readBed(TableReader t, CaseConfig& c) {
       t.finish();
       c.bed = std::make_shared<geometry::WesOgee>(p);
     } else {
-      geometry::HumpParams p;
+      geometry::HumpSpec p;
       p.height = t.positive("height", p.height);
       p.sigmaUpstream = t.positive("sigma_upstream", p.sigmaUpstream);
       p.sigmaDownstream = t.positive("sigma_downstream", p.sigmaDownstream);

@@ -14,7 +14,7 @@ std::unique_ptr<BedPiece> gaussianFlank(double height, double sigma, double x0, 
 }
 }  // namespace
 
-Hump::Hump(const HumpParams& params) : params_(params) {
+Hump::Hump(const HumpSpec& params) : params_(params) {
   if (!(params.height > 0.0 && params.sigmaUpstream > 0.0 && params.sigmaDownstream > 0.0 &&
         params.upstreamLength > 0.0 && params.downstreamLength > 0.0))
     throw std::invalid_argument("Hump: height, widths and lengths must be > 0");

@@ -16,7 +16,7 @@
 
 namespace wcmps::geometry {
 
-struct HumpParams {
+struct HumpSpec {
   double height = 0.30;            // H = H_p (m)
   double sigmaUpstream = 0.45;     // m, for x < 0
   double sigmaDownstream = 0.24;   // m, for x > 0
@@ -28,9 +28,9 @@ class Hump final : public BedCurve {
  public:
   enum Joint : std::size_t { kInlet, kCrest, kOutlet };
 
-  explicit Hump(const HumpParams& params = {});
+  explicit Hump(const HumpSpec& params = {});
 
-  [[nodiscard]] const HumpParams& params() const { return params_; }
+  [[nodiscard]] const HumpSpec& params() const { return params_; }
 
   // One block: the bed (a polyLine through the crest) at the bottom, vertical inlet and
   // outlet, flat top. The column is shorter over the crest than over the reaches, so
@@ -40,7 +40,7 @@ class Hump final : public BedCurve {
   [[nodiscard]] BlockLayout blockLayout(double yTop, double cellSize, double maxSegment, const Coarsening& coarsening) const override;
 
  private:
-  HumpParams params_;
+  HumpSpec params_;
 };
 
 }  // namespace wcmps::geometry

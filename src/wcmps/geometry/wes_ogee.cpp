@@ -26,7 +26,7 @@ Vec2 WesOgee::tangentPoint(double designHead, double chuteSlope) {
   return designHead * Vec2(xt, -kPowerCoeff * std::pow(xt, kPowerExp));
 }
 
-WesOgee::WesOgee(const WesOgeeParams& params) : params_(params) {
+WesOgee::WesOgee(const WesOgeeSpec& params) : params_(params) {
   const double hd = params.designHead;
   const double hp = params.weirHeight;
   const double pi = std::acos(-1.0);

@@ -31,7 +31,7 @@
 
 namespace wcmps::geometry {
 
-struct WesOgeeParams {
+struct WesOgeeSpec {
   double designHead;        // H_d (m)
   double weirHeight;        // H_p (m): crest apex above the apron (and the upstream floor)
   double chuteAngleDeg;     // chute angle below the horizontal: 45 (slope 1:1) or 60 (1.73:1)
@@ -51,9 +51,9 @@ class WesOgee final : public BedCurve {
   // the tangent point (H_p > -y_t), the upstream floor below the top of the vertical face
   // (P > 0.136 H_d), the floor must start upstream of the face and the apron end downstream
   // of the toe.
-  explicit WesOgee(const WesOgeeParams& params);
+  explicit WesOgee(const WesOgeeSpec& params);
 
-  [[nodiscard]] const WesOgeeParams& params() const { return params_; }
+  [[nodiscard]] const WesOgeeSpec& params() const { return params_; }
   [[nodiscard]] double chuteSlope() const { return chuteSlope_; }  // tan(chute angle), > 0
   // P: the crest apex above the upstream floor (H_p unless set shallower).
   [[nodiscard]] double upstreamHeight() const {
@@ -75,7 +75,7 @@ class WesOgee final : public BedCurve {
   [[nodiscard]] BlockLayout blockLayout(double yTop, double cellSize, double maxSegment, const Coarsening& coarsening) const override;
 
  private:
-  WesOgeeParams params_;
+  WesOgeeSpec params_;
   double chuteSlope_;
 };
 
