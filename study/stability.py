@@ -20,6 +20,7 @@ Classes (THRESHOLDS below, stated in the report):
   stable      neither.
 """
 import argparse
+import json
 import math
 import re
 import sys
@@ -96,18 +97,13 @@ def sweeps_for(scene, methods=("mps", "vof")):
 
 
 def resolved_mps(case_file, sets=None, exe=None):
-    """C, c0/U_max and β as the solver resolves the case (with `sets`): `wcmps check`'s
-    printout, so that a default the case leaves out is the loader's, not a copy of it."""
-    cmd = [str(exe or wcmps_exe()), "check", str(case_file)]
+    """C, c0/U_max and β as the solver resolves the case (with `sets`): `wcmps check
+    --json`, so that a default the case leaves out is the loader's, not a copy of it."""
+    cmd = [str(exe or wcmps_exe()), "check", str(case_file), "--json"]
     for k, v in (sets or {}).items():
         cmd += ["--set", f"{k}={v}"]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    c = re.search(r"\(Courant ([0-9.eE+-]+)", out)
-    ratio = re.search(r"x ratio ([0-9.eE+-]+)\)", out)
-    beta = re.search(r"^beta\s+([0-9.eE+-]+)", out, re.M)
-    if not (c and beta):
-        raise RuntimeError(f"{case_file}: no Courant number or beta in `wcmps check`'s output:\n{out}")
-    return {"C": float(c.group(1)), "ratio": float(ratio.group(1)) if ratio else None, "beta": float(beta.group(1))}
+    out = json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
+    return {"C": out["courant"], "ratio": out.get("sound_speed_ratio"), "beta": out["beta"]}
 
 
 def defaults(scene, sets=None, exe=None):

@@ -78,10 +78,12 @@ bool parse(const std::vector<std::string>& args, po::options_description& visibl
 int commandCheck(const std::vector<std::string>& args) {
   CaseArguments a;
   po::options_description visible = caseOptions(a);
+  visible.add_options()("json", "print the resolved case as one JSON object");
+  const bool json = std::find(args.begin(), args.end(), "--json") != args.end();
   if (!parse(args, visible, a, "check")) return 0;
   const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
   const wcmps::Particles ps = wcmps::buildParticles(config);
-  std::cout << wcmps::describeResolvedCase(config, ps);
+  std::cout << (json ? wcmps::describeResolvedCaseJson(config, ps) : wcmps::describeResolvedCase(config, ps));
   return 0;
 }
 

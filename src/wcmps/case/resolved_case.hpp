@@ -10,5 +10,7 @@
 namespace wcmps {
 
 [[nodiscard]] std::string describeResolvedCase(const CaseConfig& config, const Particles& ps);
+// The same as one JSON object (`wcmps check --json`), for scripts: SI units, lengths in m.
+[[nodiscard]] std::string describeResolvedCaseJson(const CaseConfig& config, const Particles& ps);
 
 }  // namespace wcmps
