@@ -30,16 +30,20 @@ struct Grading {
   [[nodiscard]] bool uniform() const { return sections.empty(); }
 };
 
-// The cells of a side of `length` that are `fine` at one end and grow by kCellGrowth per
-// cell towards the other, up to `far`, then stay at `far`: their number and grading.
-// fineAtStart: the fine end is the side's start (its local origin). far <= fine: uniform
-// cells of about `fine`, the count cellsAlong gives.
+// A side's cell count and grading.
 struct GradedSide {
   int cells;
   Grading grading;
 };
+
 // Neighbouring cells differ by at most 20 %, the usual limit for a smooth FV mesh.
 inline constexpr double kCellGrowth = 1.2;
+
+// The cells of a side of `length` that are `fine` at one end and grow by at most
+// kCellGrowth per cell towards the other, up to about `far`, then stay there (the first
+// cell exactly `fine`; a side too short to reach `far` grows all along). fineAtStart: the
+// fine end is the side's start (its local origin). far <= fine: uniform cells, the count
+// cellsAlong gives.
 [[nodiscard]] GradedSide gradedSide(double length, double fine, double far, bool fineAtStart);
 
 // Where a layout may use cells larger than its cell size: in the water and air that no
