@@ -300,6 +300,50 @@ CaseConfig loadCaseText(std::string_view text, const std::string& name, const st
 }
 
 namespace {
+// [storage]: the pool the inlet draws from and the outlet returns to; by default half the
+// initial fluid, at least 2,000, where the case has an open boundary.
+void readStorage(TableReader storage, CaseConfig& c) {
+  double fluidEstimate = 0.0;
+  for (const auto& b : c.fluid) fluidEstimate += (b.max - b.min).prod() / (c.spacing * c.spacing);
+  const bool open = c.inlet.type != InletType::None || c.outlet.type != OutletType::None;
+  const long fallback = open ? std::max(2000L, static_cast<long>(0.5 * fluidEstimate)) : 0L;
+  c.storageParticles = storage.integer("particles", 0, static_cast<long>(kMaxParticles), fallback);
+  c.storageSource = storage.locationOf("particles");
+  if (c.inlet.type != InletType::None && c.storageParticles == 0)
+    storage.fail("particles", "an inlet needs a storage pool to draw particles from");
+  storage.finish();
+}
+
+// [domain]: by default the walls' extent (wallBox) and the open boundaries' zones with
+// their dummy layers, plus room to splash upward; leaving it is an instability.
+void readDomain(TableReader domain, CaseConfig& c, const Box& wallBox) {
+  const double margin = (c.dummyLayers + 2) * c.spacing;
+  Box room = wallBox;
+  if (c.inlet.type != InletType::None) {
+    room.min.x() = std::min(room.min.x(), c.inlet.x - (c.inlet.layers + 1) * c.spacing);
+    room.max.y() = std::max(room.max.y(), c.inlet.bed + 2.0 * c.inlet.depth);
+  }
+  if (c.outlet.type != OutletType::None) {
+    room.max.x() = std::max(room.max.x(), c.outlet.x + c.spacing);
+    if (std::isfinite(c.outlet.sinkY)) room.min.y() = std::min(room.min.y(), c.outlet.sinkY - c.spacing);
+  }
+  c.domain.min = domain.vec2("min", room.min - Vec2::Constant(margin));
+  c.domain.max = domain.vec2("max", Vec2(room.max.x() + margin, room.max.y() + std::max(margin, 0.5 * (room.max.y() - room.min.y()))));
+  if (!(c.domain.max.x() > c.domain.min.x() && c.domain.max.y() > c.domain.min.y())) domain.fail("max", "must exceed domain.min");
+  domain.finish();
+}
+
+// [averaging]: the window the study scores; a run shortened from the command line keeps
+// what is left of it.
+void readAveraging(TableReader averaging, CaseConfig& c) {
+  if (averaging.has("start") || averaging.has("end")) {
+    const double start = averaging.number("start"), end = averaging.number("end", c.endTime);
+    if (!(start >= 0.0 && end > start)) averaging.fail("start", "the averaging window needs 0 <= start < end");
+    if (start < c.endTime) c.averagingWindow = std::pair{start, std::min(end, c.endTime)};
+  }
+  averaging.finish();
+}
+
 CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) applyOverride(root, o);
 
@@ -345,46 +389,11 @@ CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::v
     c.walls.push_back(outletWall(c.outlet, c.outlet.bed + 3.0 * c.outlet.depth));
     wallBox = boundingBox(c.walls);
   }
-  TableReader storage = top.table("storage");
-  {
-    double fluidEstimate = 0.0;
-    for (const auto& b : c.fluid) fluidEstimate += (b.max - b.min).prod() / (c.spacing * c.spacing);
-    const bool open = c.inlet.type != InletType::None || c.outlet.type != OutletType::None;
-    const long fallback = open ? std::max(2000L, static_cast<long>(0.5 * fluidEstimate)) : 0L;
-    c.storageParticles = storage.integer("particles", 0, static_cast<long>(kMaxParticles), fallback);
-    c.storageSource = storage.locationOf("particles");
-    if (c.inlet.type != InletType::None && c.storageParticles == 0)
-      storage.fail("particles", "an inlet needs a storage pool to draw particles from");
-    storage.finish();
-  }
-
-  // The domain: the walls' extent with their dummy layers, plus room to splash
-  // upward; leaving it is an instability.
-  TableReader domain = top.table("domain");
-  const double margin = (c.dummyLayers + 2) * c.spacing;
-  Box room = wallBox;  // the walls, and the open boundaries' zones
-  if (c.inlet.type != InletType::None) {
-    room.min.x() = std::min(room.min.x(), c.inlet.x - (c.inlet.layers + 1) * c.spacing);
-    room.max.y() = std::max(room.max.y(), c.inlet.bed + 2.0 * c.inlet.depth);
-  }
-  if (c.outlet.type != OutletType::None) {
-    room.max.x() = std::max(room.max.x(), c.outlet.x + c.spacing);
-    if (std::isfinite(c.outlet.sinkY)) room.min.y() = std::min(room.min.y(), c.outlet.sinkY - c.spacing);
-  }
-  c.domain.min = domain.vec2("min", room.min - Vec2::Constant(margin));
-  c.domain.max = domain.vec2("max", Vec2(room.max.x() + margin, room.max.y() + std::max(margin, 0.5 * (room.max.y() - room.min.y()))));
-  if (!(c.domain.max.x() > c.domain.min.x() && c.domain.max.y() > c.domain.min.y())) domain.fail("max", "must exceed domain.min");
-  domain.finish();
+  readStorage(top.table("storage"), c);
+  readDomain(top.table("domain"), c, wallBox);
   readProbes(top.tableArray("probes"), c);
   readGauges(top.tableArray("gauges"), c);
-  TableReader averaging = top.table("averaging");
-  if (averaging.has("start") || averaging.has("end")) {
-    const double start = averaging.number("start"), end = averaging.number("end", c.endTime);
-    if (!(start >= 0.0 && end > start)) averaging.fail("start", "the averaging window needs 0 <= start < end");
-    // A run shortened from the command line keeps what is left of the window.
-    if (start < c.endTime) c.averagingWindow = std::pair{start, std::min(end, c.endTime)};
-  }
-  averaging.finish();
+  readAveraging(top.table("averaging"), c);
   top.finish();
 
   const double cells = (c.domain.max - c.domain.min).prod() / std::pow(c.spacing * std::max(c.reDensity + 1.0, c.reLaplacian), 2);
