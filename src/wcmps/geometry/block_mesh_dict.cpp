@@ -54,9 +54,11 @@ const char* const kBanner =
 std::string gradingOf(const Grading& g) {
   if (g.uniform()) return "1";
   std::string text = "(";
+  // append, not operator+: GCC 12 warns falsely (-Wrestrict) on "(" + std::string
   for (const auto& s : g.sections)
-    text += "(" + number(s.lengthFraction) + ' ' + number(s.cellFraction) + ' ' + number(s.expansion) + ")";
-  return text + ")";
+    text.append("(").append(number(s.lengthFraction)).append(" ").append(number(s.cellFraction)).append(" ")
+        .append(number(s.expansion)).append(")");
+  return text.append(")");
 }
 
 void writeFace(std::ostream& out, int a, int b, int c, int d) {
