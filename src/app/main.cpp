@@ -2,13 +2,13 @@
 // Exit codes: wcmps/exit_code.hpp (a storage pool found too small during the run is
 // bad input too, its output so far kept).
 #include "wcmps/case/case_loader.hpp"
+#include "wcmps/case/resolved_case.hpp"
+#include "wcmps/case/scene_bed.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/io/atomic_file.hpp"
 #include "wcmps/io/checkpoint.hpp"
-#include "wcmps/case/resolved_case.hpp"
 #include "wcmps/run.hpp"
-#include "wcmps/case/scene_bed.hpp"
-#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <omp.h>

@@ -1,12 +1,12 @@
 #include "wcmps/run.hpp"
 
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/io/atomic_file.hpp"  // OutputError
 #include "wcmps/io/checkpoint.hpp"
 #include "wcmps/io/probe_writer.hpp"
 #include "wcmps/io/progress_line.hpp"
 #include "wcmps/io/run_summary.hpp"
 #include "wcmps/io/vtk_output.hpp"
-#include "wcmps/case/scene_builder.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>

@@ -1,11 +1,11 @@
 #include "wcmps/solver.hpp"
 
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/physics/particle_shifting.hpp"
 #include "wcmps/physics/pressure_evolution.hpp"
 #include "wcmps/physics/pressure_term.hpp"
 #include "wcmps/physics/surface_tension_clip.hpp"
 #include "wcmps/physics/wall_pressure.hpp"
-#include "wcmps/case/scene_builder.hpp"
 
 #include <omp.h>
 

@@ -7,11 +7,11 @@
 
 #include "wcmps/boundaries/open_boundaries.hpp"
 #include "wcmps/case/case.hpp"
-#include "wcmps/neighbour_list.hpp"
 #include "wcmps/neighbour_grid.hpp"
+#include "wcmps/neighbour_list.hpp"
+#include "wcmps/operator_constants.hpp"
 #include "wcmps/particles.hpp"
 #include "wcmps/physics/viscous_term.hpp"
-#include "wcmps/operator_constants.hpp"
 #include "wcmps/scratch.hpp"
 #include "wcmps/time_step.hpp"
 #include "wcmps/wall_distance.hpp"

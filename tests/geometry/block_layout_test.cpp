@@ -143,7 +143,9 @@ TEST(GradedSide, GrowsFromTheFineEndByAtMostTheGrowthUpToTheFarCell) {
         EXPECT_NEAR(s.cellFraction * side.cells, std::round(s.cellFraction * side.cells), 1e-9) << length;
         cellSum += s.cellFraction;
       }
-      if (!side.grading.uniform()) EXPECT_NEAR(cellSum, 1.0, 1e-12) << length;
+      if (!side.grading.uniform()) {
+        EXPECT_NEAR(cellSum, 1.0, 1e-12) << length;
+      }
       std::vector<double> sizes = cellSizes(length, side);
       ASSERT_EQ(sizes.size(), static_cast<std::size_t>(side.cells)) << length;
       if (!fineAtStart) std::reverse(sizes.begin(), sizes.end());
@@ -154,7 +156,9 @@ TEST(GradedSide, GrowsFromTheFineEndByAtMostTheGrowthUpToTheFarCell) {
         EXPECT_GE(sizes[i] / sizes[i - 1], 1.0 - 1e-9) << length << " cell " << i;
       }
       EXPECT_LE(sizes.back(), kCellGrowth * far) << length;
-      if (length > 40 * fine) EXPECT_GT(sizes.back(), far / kCellGrowth) << length;
+      if (length > 40 * fine) {
+        EXPECT_GT(sizes.back(), far / kCellGrowth) << length;
+      }
     }
 }
 

@@ -16,9 +16,9 @@
 //   curved bed coarse: upstream depth 0.4523 m default (0.4728 m with the symmetric form),
 //   0.4832 m paper (0.447 measured).
 #include "test_support.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/io/probe_writer.hpp"
-#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

@@ -23,8 +23,8 @@
 // kernel: x = 0.1 m read 4131 and 4144 Pa, x = 0.9 m 4267 and 2621 Pa, while the
 // interior points 0.2 ... 0.8 m agreed within 0.5 % (3758 ... 3863 Pa; rho g h = 3777).
 #include "test_support.hpp"
-#include "wcmps/interpolation.hpp"
 #include "wcmps/case/scene_builder.hpp"
+#include "wcmps/interpolation.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

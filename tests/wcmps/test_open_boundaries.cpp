@@ -3,9 +3,9 @@
 // inlet and out over the free overfall; the original variants (channel_fixed.toml)
 // measured beside it; running out of storage is a clear error.
 #include "test_support.hpp"
+#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/interpolation.hpp"
 #include "wcmps/io/probe_writer.hpp"
-#include "wcmps/case/scene_builder.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // laid over the curved beds keep out of the walls and see a full kernel support on
 // the bed (n/n0 within 3 % of 1 at rest); a few hundred steps of each scene run.
 #include "test_support.hpp"
-#include "wcmps/operators.hpp"
 #include "wcmps/case/scene_builder.hpp"
+#include "wcmps/operators.hpp"
 #include "wcmps/solver.hpp"
 
 #include <gtest/gtest.h>

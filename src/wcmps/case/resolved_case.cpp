@@ -50,7 +50,7 @@ std::string describeResolvedCaseJson(const CaseConfig& c, const Particles& ps) {
   };
   if (c.uMax) {
     out.insert("u_max", *c.uMax);
-    out.insert("sound_speed_ratio", c.soundSpeedRatio.value_or(10.0));
+    out.insert("sound_speed_ratio", c.soundSpeedRatio.value_or(CaseConfig::kDefaultSoundSpeedRatio));
   }
   if (c.sps) out.insert("smagorinsky", c.smagorinsky);
   if (c.inlet.type != InletType::None) {
@@ -91,7 +91,7 @@ std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
   out << "dummy layers    " << c.dummyLayers << "\n";
   out << "beta            " << c.pressure.beta << "\n";
   out << "c0              " << c.eos.c0 << " m/s";
-  if (c.uMax) out << " (u_max " << *c.uMax << " m/s x ratio " << c.soundSpeedRatio.value_or(10.0) << ")";
+  if (c.uMax) out << " (u_max " << *c.uMax << " m/s x ratio " << c.soundSpeedRatio.value_or(CaseConfig::kDefaultSoundSpeedRatio) << ")";
   out << "\nEOS stiffness   " << c.eos.stiffness() << " Pa (gamma " << c.eos.gamma << ")\n";
   out << "dt              " << dt.dt << " s, set by the " << boundName(dt.bound) << " bound (Courant "
       << c.timeControl.courant << " on "

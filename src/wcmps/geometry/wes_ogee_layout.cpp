@@ -53,19 +53,19 @@ BlockLayout WesOgee::blockLayout(double yTop, double cellSize, double maxSegment
   layout.vertices = {joint(kFloorStart), joint(kFaceFoot), k,  {xMin(), k.y()}, {xMin(), yTop}, kTop,
                      t,                  tTop,             joint(kToe), joint(kApronEnd), {xMax(), t.y()}, {xMax(), yTop}};
   const auto& v = layout.vertices;
-  GradedSide up{cellsAlong({v[1].x() - v[0].x(), v[2].x() - v[3].x(), v[5].x() - v[4].x()}, cellSize), {}};
-  GradedSide low{cellsAlong({v[3].y() - v[0].y(), faceSide.length()}, cellSize), {}};
-  if (!coarsening.none(cellSize)) {
-    const double far = coarsening.farCellSize;
-    low = gradedSide(0.5 * (v[3].y() - v[0].y() + faceSide.length()), cellSize, far, /*fineAtStart=*/false);
-    if (coarsening.fineFromX > xMin()) {
-      if (!(coarsening.fineFromX < std::min({v[1].x(), v[2].x(), v[5].x()}) - cellSize))
-        throw std::invalid_argument("WesOgee::blockLayout: the fine approach must start upstream of the face");
-      const double length = ((v[1].x() - v[0].x()) + (v[2].x() - v[3].x()) + (v[5].x() - v[4].x())) / 3.0;
-      const double coarse = coarsening.fineFromX - xMin();
-      up = joined({{coarse, gradedSide(coarse, cellSize, far, /*fineAtStart=*/false)},
-                   {length - coarse, GradedSide{cellsAlong({length - coarse}, cellSize), {}}}});
-    }
+  // The upstream blocks' x sides (B0's two, B1's top) and B0's y sides (the inlet, the face):
+  // one count, and one grading, for each pair of blocks.
+  const double approachLength = ((v[1].x() - v[0].x()) + (v[2].x() - v[3].x()) + (v[5].x() - v[4].x())) / 3.0;
+  const double poolDepth = ((v[3].y() - v[0].y()) + faceSide.length()) / 2.0;
+  const double far = coarsening.none(cellSize) ? cellSize : coarsening.farCellSize;  // == cellSize: uniform
+  const GradedSide low = gradedSide(poolDepth, cellSize, far, /*fineAtStart=*/false);
+  GradedSide up = gradedSide(approachLength, cellSize, cellSize, /*fineAtStart=*/true);
+  if (far > cellSize && coarsening.fineFromX > xMin()) {
+    if (!(coarsening.fineFromX < std::min({v[1].x(), v[2].x(), v[5].x()}) - cellSize))
+      throw std::invalid_argument("WesOgee::blockLayout: the fine approach must start upstream of the face");
+    const double coarse = coarsening.fineFromX - xMin();
+    up = joined({{coarse, gradedSide(coarse, cellSize, far, /*fineAtStart=*/false)},
+                 {approachLength - coarse, gradedSide(approachLength - coarse, cellSize, cellSize, true)}});
   }
   const int nxUp = up.cells;
   const int nyLow = low.cells;
