@@ -4,7 +4,7 @@ to the WC-MPS physics is judged by.
     scripts/accuracy [--levels coarse,medium,fine] [--set key=value ...] [--variant NAME]
                      [--scenes a,b,...] [--jobs J] [--budget CPU_S]
 
-It runs, through the study runner's cache (study/runner.py: a run whose inputs -- case
+It runs, through the study runner's cache (study/cache.py: a run whose inputs -- case
 file, solver, overrides, level, end time -- hash the same is reused; the --set overrides
 are part of that hash and of the run folder's name, so variants never share a run):
 
@@ -48,8 +48,9 @@ from .common import (console_log, fmt, parse_sets, read_json, results_root, sets
                      write_json, write_text)
 from .comparison import compare, hydraulics
 from . import executors
-from .runner import Context, RunSpec, run_many
+from .runner import Context, run_many
 from .scenes import G, LEAN_SUFFIX, LEVELS, discharge_coefficient, energy_head, level_order, load_scene
+from .spec import RunSpec
 
 RHO = 1000.0
 # WES standard crest: C(H_e) = C_d (H_e/H_d)^0.12 (USACE HDC 111-3 / USBR; the exponent fits

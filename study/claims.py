@@ -28,8 +28,9 @@ from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, res
 from .comparison import compare, curve_values
 from .report import METHOD_LABEL, _table, read_csv
 from . import executors
-from .runner import Context, RunSpec, run_many
+from .runner import Context, run_many
 from .scenes import level_order, load_scene
+from .spec import RunSpec
 from .stability import fixed_inlet_case
 from .study import tables_folder
 

@@ -24,8 +24,9 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
 from .common import PYTHON, ROOT, read_json, write_json
-from .runner import (RUN_JSON, SLURM_JSON, attach_accounting, cached, estimated_cost, execute,
-                     failed_record, kill_all, summary_line)
+from .cache import RUN_JSON, SLURM_JSON, attach_accounting, cached
+from .measure import kill_all
+from .runner import estimated_cost, execute, failed_record, summary_line
 
 EXECUTORS = ("local", "slurm")
 

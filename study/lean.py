@@ -39,8 +39,9 @@ import numpy as np
 from .common import ROOT, console_log, results_root, sets_tag, write_json, write_text
 from .comparison import compare, curve_columns, hydraulics
 from . import executors
-from .runner import Context, RunSpec, run_many
+from .runner import Context, run_many
 from .scenes import FOAM_LEVELS, G, LEAN_SUFFIX, LEVELS, full_scene_name, load_scene
+from .spec import RunSpec
 
 RHO = 1000.0
 FLOOR = 0.01        # the 1 % floor of the acceptance

@@ -12,7 +12,9 @@ import signal
 import sys
 
 from .common import read_json
-from .runner import Context, RunSpec, execute, interrupt
+from .measure import interrupt
+from .runner import Context, execute
+from .spec import RunSpec
 
 
 def main(argv=None):

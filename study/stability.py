@@ -34,8 +34,9 @@ from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, res
                      variant_folder, wcmps_exe, write_json, write_text)
 from .comparison import compare, curve_values
 from . import executors
-from .runner import Context, RunSpec, run_many
+from .runner import Context, run_many
 from .scenes import FOAM_LEVELS, LEVELS, load_scene
+from .spec import RunSpec
 
 THRESHOLDS = {
     "surface_vs_baseline_spacings": 1.0,

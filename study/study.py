@@ -23,8 +23,9 @@ from pathlib import Path
 from . import executors, report
 from .common import console_log, have_openfoam, parse_sets, results_root, sets_tag, variant_folder, write_json
 from .comparison import compare, hydraulics
-from .runner import Context, RunSpec, run_many
+from .runner import Context, run_many
 from .scenes import FOAM_LEVELS, LEVELS, level_order, load_scene, paired_scenes
+from .spec import RunSpec
 
 BASE_COLUMNS = ["scene", "method", "level", "run", "spacing_m", "size", "size_kind", "steps",
                 "sim_time_s", "target_end_s", "window_start_s", "window_end_s", "wall_s",

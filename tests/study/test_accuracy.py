@@ -390,7 +390,8 @@ class EndToEnd(TempDir, unittest.TestCase):
         """The battery's readers on real run folders: a few steps of ogee45_Hd (coarse) and
         of the hydrostatic tank, measured as the battery measures them."""
         from helpers import COMPARE, TINY_END, TINY_MPS_SETS
-        from study.runner import RunSpec, execute
+        from study.runner import execute
+        from study.spec import RunSpec
         ctx = Context(wcmps=WCMPS, compare=COMPARE, nice=[])
         for name, kind, level in (("ogee45_Hd", "ogee", "coarse"), ("hydrostatic", "hydrostatic", "medium")):
             with self.subTest(name):

@@ -11,8 +11,10 @@ from pathlib import Path
 from helpers import SCENE, TINY_END, TINY_MPS_SETS, TempDir, context, need_wcmps
 from study import executors as ex
 from study.common import ROOT, read_json, write_json
-from study.runner import Context, RunSpec, cached, run_many
+from study.cache import cached
+from study.runner import Context, run_many
 from study.scenes import load_scene
+from study.spec import RunSpec
 
 # What sacct printed for a two-task array on the single-node cluster of scripts/slurm-local
 # (`sacct -n -P --format=SACCT_FIELDS`), task 1 cancelled while it ran.

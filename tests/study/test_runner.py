@@ -8,8 +8,10 @@ import unittest
 
 from helpers import SCENE, TINY_END, TINY_MPS_SETS, TempDir, context, need_wcmps
 from study.common import ROOT, read_json
-from study.runner import RunSpec, cached, execute, run_many
+from study.cache import cached
+from study.runner import execute, run_many
 from study.scenes import load_scene
+from study.spec import RunSpec
 from study.stability import classify
 
 

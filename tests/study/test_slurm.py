@@ -23,8 +23,9 @@ from helpers import SCENE, TINY_END, TINY_MPS_SETS, TempDir, context, need_compa
 from study import executors
 from study.common import ROOT, have_openfoam, read_json
 from study.report import read_csv
-from study.runner import RUN_JSON, SLURM_JSON, RunSpec, cached
+from study.cache import RUN_JSON, SLURM_JSON, cached
 from study.scenes import load_scene
+from study.spec import RunSpec
 
 SLURM_LOCAL = ROOT / "scripts" / "slurm-local"
 CLUSTER = None

@@ -12,11 +12,14 @@ from helpers import SCENE, TempDir
 from study import report
 from study.common import ROOT, read_json
 from study.comparison import flatten, lines_copy, referenced_files
-from study.runner import (MPS_RC, RUN_JSON, _foam_generated, apply_foam_sets, cached, copy_foam_case,
-                          measure, parse_interfoam_log)
+from study.cache import RUN_JSON, cached
+from study.measure import measure
+from study.mps_run import MPS_RC
 from study.scenes import LEVELS, discharge_coefficient, load_scene
+from study.spec import foam_generated
 from study.stability import (classify, defaults, fixed_inlet_case, map_folder, same_flow_rule,
                              short_reason, spec_for)
+from study.vof_run import apply_foam_sets, copy_foam_case, parse_interfoam_log
 
 
 class Scenes(unittest.TestCase):
@@ -104,10 +107,10 @@ class Foam(TempDir, unittest.TestCase):
         for rel in ("0/U", "0.075/alpha.water", "log.interFoam", "postProcessing/x",
                     "processor0/0/U", "constant/polyMesh/points", "system/controlDict.run",
                     "system/blockMeshDict.cartesian.run"):
-            self.assertTrue(_foam_generated(rel), rel)
+            self.assertTrue(foam_generated(rel), rel)
         for rel in ("0.orig/U", "system/controlDict", "constant/g", "Allrun",
                     "system/blockMeshDict.coarse"):
-            self.assertFalse(_foam_generated(rel), rel)
+            self.assertFalse(foam_generated(rel), rel)
 
     def test_overrides_go_into_the_copy_only(self):
         src = ROOT / "foamCases" / SCENE
@@ -326,7 +329,7 @@ class Measure(TempDir, unittest.TestCase):
         self.assertGreater(m["wall_s"], 0.75)
 
     def test_exit_codes_are_the_drivers(self):
-        """runner.MPS_RC names exactly the driver's exit codes (src/wcmps/exit_code.hpp)
+        """mps_run.MPS_RC names exactly the driver's exit codes (src/wcmps/exit_code.hpp)
         but the internal error, which the runner reports as "failed" with the code."""
         import re
         text = (ROOT / "src" / "wcmps" / "exit_code.hpp").read_text()

@@ -6,8 +6,9 @@ import unittest
 from helpers import (SCENE, TINY_END, TINY_MPS_SETS, TINY_VOF_SETS, TempDir, context,
                      need_compare, need_foam, need_wcmps)
 from study.comparison import compare
-from study.runner import RunSpec, execute
+from study.runner import execute
 from study.scenes import load_scene
+from study.spec import RunSpec
 
 
 class VofRuns(TempDir, unittest.TestCase):
