@@ -26,12 +26,11 @@ from pathlib import Path
 from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, results_root, sets_tag,
                      variant_folder, write_text)
 from .comparison import compare, curve_values
-from .report import METHOD_LABEL, _table, read_csv
+from .report import METHOD_LABEL, markdown_table, pyplot, read_csv
 from . import executors
 from .runner import Context, run_many
-from .scenes import level_order, load_scene
+from .scenes import fixed_inlet_case, level_order, load_scene
 from .spec import RunSpec
-from .stability import fixed_inlet_case
 from .study import tables_folder
 
 MUCH_SMALLER = 0.5     # claim 1: "much smaller" = buffer std below half the fixed one
@@ -214,9 +213,7 @@ def claim_inlet(ctx, results, jobs, threads, log, ids, executor=None, sets=None,
 def plot_inlet(path, name, series, probes, window):
     if not series:
         return None
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, axes = plt.subplots(1, len(probes), figsize=(5.5 * len(probes), 3.6), squeeze=False)
     for ax, pr in zip(axes.flat, probes):
         for label, colour in (("buffer", "tab:blue"), ("fixed", "tab:red")):
@@ -409,7 +406,7 @@ def write_claims(path, c1, c2, c3, meta):
                          if pr in scene.probes)
         md += [f"### {r['id']}: buffer zone against {r['fixed_what']} ({r['level']}, Δl = {r['spacing']:g} m, window {r['window'][0]:g}–{r['window'][1]:g} s; "
                f"probes downstream of the inlet: {dist})", "",
-               _table(["inlet", "probe", "mean p [Pa]", "std p [Pa]", "q_out [m²/s]", "of q", "run"], body), "",
+               markdown_table(["inlet", "probe", "mean p [Pa]", "std p [Pa]", "q_out [m²/s]", "of q", "run"], body), "",
                f"**Verdict: {r['verdict']}** — {r['why']}.", ""]
         if r.get("plot"):
             md += [f"![inlet pressure {r['scene']}]({Path(r['plot']).name})", ""]
@@ -426,8 +423,8 @@ def write_claims(path, c1, c2, c3, meta):
         body = [[r["level"], fmt(r["spacing"]), fmt(r.get("with")), fmt(r.get("without")), r.get("verdict") or "",
                  fmt(r.get("with_near")), fmt(r.get("without_near")), r.get("verdict_near") or ""]
                 for r in c2.get("rows", [])]
-        md += [_table(["level", "Δl [m]", "RMSE with", "RMSE without", "verdict",
-                       "near-wall RMSE with", "without", "verdict"], body), ""]
+        md += [markdown_table(["level", "Δl [m]", "RMSE with", "RMSE without", "verdict",
+                               "near-wall RMSE with", "without", "verdict"], body), ""]
         for r in c2.get("rows", []):
             for lab in ("with", "without"):
                 if r.get(f"{lab}_status"):
@@ -453,8 +450,8 @@ def write_claims(path, c1, c2, c3, meta):
                              fmt(r.get("hyd.discharge_coefficient"), 4), fmt(r.get("hyd.upstream_depth_m"), 4),
                              fmt(r.get("hyd.upstream_depth_error_m"), 3)])
             md += [f"### {it['scene']}: hydraulic checks", "",
-                   _table(["method", "level", "head over crest [m]", "C = q/H_e^1.5",
-                           "upstream depth [m]", "depth error [m]"], body), ""]
+                   markdown_table(["method", "level", "head over crest [m]", "C = q/H_e^1.5",
+                                   "upstream depth [m]", "depth error [m]"], body), ""]
             continue
         md += [f"### {it['scene']}: {it['quantity']} (`{it['curve']}`)", ""]
         if it["verdict"] == "not tested":
@@ -466,12 +463,12 @@ def write_claims(path, c1, c2, c3, meta):
             continue
         verdicts3.append(it["verdict"])
         md += [f"Reference: {it['reference']}.", "",
-               _table(["level", "MPS RMSE", "VOF RMSE", "verdict"],
-                      [[l, fmt(a), fmt(b), v or ""] for l, a, b, v in it["res"]]), ""]
+               markdown_table(["level", "MPS RMSE", "VOF RMSE", "verdict"],
+                              [[l, fmt(a), fmt(b), v or ""] for l, a, b, v in it["res"]]), ""]
         if it["cost"] or it.get("cost_cpu"):
-            md += [_table(["MPS level", "cost", "MPS RMSE", "VOF RMSE at that cost", "verdict"],
-                          [[l, f"{fmt(w)} s wall", fmt(a), fmt(b), v or ""] for l, w, a, b, v in it["cost"]] +
-                          [[l, f"{fmt(w)} s CPU", fmt(a), fmt(b), v or ""] for l, w, a, b, v in it.get("cost_cpu", [])]), ""]
+            md += [markdown_table(["MPS level", "cost", "MPS RMSE", "VOF RMSE at that cost", "verdict"],
+                                  [[l, f"{fmt(w)} s wall", fmt(a), fmt(b), v or ""] for l, w, a, b, v in it["cost"]] +
+                                  [[l, f"{fmt(w)} s CPU", fmt(a), fmt(b), v or ""] for l, w, a, b, v in it.get("cost_cpu", [])]), ""]
         else:
             md += ["No matched-cost pair: the MPS runs' costs lie outside the VOF runs' range.", ""]
         md += [f"Matched resolution: {it['verdict_res']}; matched cost: {it.get('verdict_cost', 'not tested')}; "

@@ -110,6 +110,13 @@ def orders(rows, curve_info):
 
 # --- files ------------------------------------------------------------------------------
 
+# runs.csv's first columns, in this order; write_csv adds the others sorted after them
+BASE_COLUMNS = ["scene", "method", "level", "run", "spacing_m", "size", "size_kind", "steps",
+                "sim_time_s", "target_end_s", "window_start_s", "window_end_s", "wall_s",
+                "solver_wall_s", "cpu_s", "max_rss_mb", "tree_rss_mb", "threads", "status",
+                "reason", "reused", "other_run", "hash"]
+
+
 def write_csv(path, rows, base_columns):
     extra = sorted({k for r in rows for k in r} - set(base_columns))
     cols = base_columns + extra
@@ -139,7 +146,8 @@ def read_csv(path):
     return rows
 
 
-def _plt():
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no display needed)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -148,7 +156,7 @@ def _plt():
 
 def _grid(n, width, height):
     """A figure of n panels, at most three to a row."""
-    plt = _plt()
+    plt = pyplot()
     cols = min(n, 3)
     nrows = (n + cols - 1) // cols
     fig, axes = plt.subplots(nrows, cols, figsize=(width * cols, height * nrows), squeeze=False)
@@ -254,7 +262,8 @@ def _rel(p):
         return str(p)
 
 
-def _table(header, rows):
+def markdown_table(header, rows):
+    """A Markdown table: the header's cells, then one row a list of cells (str() of each)."""
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
     return "\n".join(out)
@@ -311,8 +320,8 @@ def equal_accuracy_table(items):
              cpu(it["vof_cpu_s"], it["vof_how"]) or it["vof_how"],
              (f"{it['ratio_how']} " if it["ratio_how"] else "") + fmt(it["ratio"]) if it["ratio"] else ""]
             for it in items]
-    return _table(["curve (against the reference)", "scene", "error both reach", "WC-MPS CPU [s]",
-                   "interFoam CPU [s]", "MPS / VOF"], body)
+    return markdown_table(["curve (against the reference)", "scene", "error both reach", "WC-MPS CPU [s]",
+                           "interFoam CPU [s]", "MPS / VOF"], body)
 
 
 def cost_table(rows):
@@ -323,9 +332,9 @@ def cost_table(rows):
                      fmt(r.get("sim_time_s")), fmt(r.get("wall_s")), fmt(r.get("solver_wall_s")),
                      fmt(r.get("cpu_s")), fmt(r.get("max_rss_mb")), fmt(r.get("tree_rss_mb")),
                      r.get("threads") or "", r["status"] + (" (reused)" if r.get("reused") else "")])
-    return _table(["method", "level", "Δl or h [m]", "particles / cells", "steps", "sim. time [s]",
-                   "wall [s]", "solver wall [s]", "CPU [s]", "max RSS [MB]", "group RSS [MB]",
-                   "threads/ranks", "status"], body)
+    return markdown_table(["method", "level", "Δl or h [m]", "particles / cells", "steps", "sim. time [s]",
+                           "wall [s]", "solver wall [s]", "CPU [s]", "max RSS [MB]", "group RSS [MB]",
+                           "threads/ranks", "status"], body)
 
 
 def lean_rows(scene_name, results):
@@ -342,7 +351,6 @@ def lean_rows(scene_name, results):
 
 def write_all(out, scene, rows, curve_info, meta, by_run):
     out = Path(out)
-    from .study import BASE_COLUMNS
     write_csv(out / "runs.csv", rows, BASE_COLUMNS)
     ords = orders(rows, curve_info)
     ok_rows = [r for r in rows if r["status"] == "ok"]
@@ -405,8 +413,8 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
                 body.append([curve, {"ref": "reference", "other": "other's finest",
                                      "self": "one level finer"}[y], method.upper(),
                              fmt(o), ", ".join(fmt(p) for p in pair)])
-            md += [_table(["curve", "against", "method", "observed order (fit)",
-                           "between successive levels"], body), "",
+            md += [markdown_table(["curve", "against", "method", "observed order (fit)",
+                                   "between successive levels"], body), "",
                    "Self-convergence ('one level finer') with three levels: the order between "
                    "successive differences is Richardson's observed order, log2(d₁/d₂). An order "
                    "near 0 against a reference means the error is dominated by something "
@@ -426,12 +434,12 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
             head = ["method", "level", "Δl or h [m]", "wall [s]"] + \
                    [m for m in METRICS if y != "self" or m in ("n", "rmse")]
             md += [f"### {curve_label(curve, info)}, {label} [{info.get('unit') or ''}]", "",
-                   _table(head, body), ""]
+                   markdown_table(head, body), ""]
     hyd = sorted({k for r in rows for k in r if k.startswith("hyd.")})
     if hyd:
         body = [[METHOD_LABEL[r["method"]], r["level"]] + [fmt(r.get(k), 4) for k in hyd] for r in rows
                 if any(r.get(k) is not None for k in hyd)]
-        md += ["## Hydraulic checks (docs/method.md §5)", "", _table(["method", "level"] + [k[4:] for k in hyd], body), ""]
+        md += ["## Hydraulic checks (docs/method.md §5)", "", markdown_table(["method", "level"] + [k[4:] for k in hyd], body), ""]
         for e in scene.expectations():
             if "target" in e:
                 md.append(f"- {e['name']}: {e['what']}; target {e['target'][0]:g}"

@@ -196,6 +196,29 @@ def paired_scenes():
     return out
 
 
+def fixed_inlet_case(scene):
+    """The scene's case with the paper's original inlet: fixed inlet particles (eq. 24) at
+    the same depth and mean velocity q/depth (the fixed variant has no discharge mode)."""
+    text = scene.mps_case.read_text()
+    m = re.search(r"^\[inlet\]\n(.*?)(?=^\[|\Z)", text, re.M | re.S)
+    if not m:
+        raise ValueError(f"{scene.mps_case}: no [inlet] table")
+    block = m.group(1)
+    depth = scene.inlet["depth"]
+    vel = scene.discharge / depth
+    block = re.sub(r'^type\s*=.*$', 'type = "fixed"', block, flags=re.M)
+    block = re.sub(r'^mode\s*=.*\n', '', block, flags=re.M)
+    block = re.sub(r'^discharge\s*=.*\n', '', block, flags=re.M)
+    block = re.sub(r'^velocity\s*=.*\n', '', block, flags=re.M)
+    block = re.sub(r'^depth_(gauge_offset|relaxation)\s*=.*\n', '', block, flags=re.M)
+    block = block.rstrip("\n") + f"\nmode = \"depth\"\nvelocity = {vel!r}\n\n"
+    # The header still names stability.py, where this began: the text is hashed into the
+    # cache key of every fixed-inlet run, so changing it would redo them all.
+    return (f"# Derived by study/stability.py from {scene.mps_case.name}: fixed inlet particles\n"
+            f"# (the paper's original variant) at depth {depth} m, u = q/depth = {vel:.5g} m/s.\n"
+            + text[:m.start(1)] + block + text[m.end(1):])
+
+
 def energy_head(eta, q, weir_height):
     """H_e = h + V²/2g above the crest, h = eta (surface above the apex), V = q/(h + H_p)."""
     v = q / (eta + weir_height)

@@ -34,8 +34,9 @@ from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, res
                      variant_folder, wcmps_exe, write_json, write_text)
 from .comparison import compare, curve_values
 from . import executors
+from .report import markdown_table, pyplot, write_csv
 from .runner import Context, run_many
-from .scenes import FOAM_LEVELS, LEVELS, load_scene
+from .scenes import FOAM_LEVELS, LEVELS, fixed_inlet_case, load_scene
 from .spec import RunSpec
 
 THRESHOLDS = {
@@ -125,27 +126,6 @@ def defaults(scene, sets=None, exe=None):
         if m:
             vof["nAlpha"] = int(m.group(1))
     return {"mps": d, "vof": vof}
-
-
-def fixed_inlet_case(scene):
-    """The scene's case with the paper's original inlet: fixed inlet particles (eq. 24) at
-    the same depth and mean velocity q/depth (the fixed variant has no discharge mode)."""
-    text = scene.mps_case.read_text()
-    m = re.search(r"^\[inlet\]\n(.*?)(?=^\[|\Z)", text, re.M | re.S)
-    if not m:
-        raise ValueError(f"{scene.mps_case}: no [inlet] table")
-    block = m.group(1)
-    depth = scene.inlet["depth"]
-    vel = scene.discharge / depth
-    block = re.sub(r'^type\s*=.*$', 'type = "fixed"', block, flags=re.M)
-    block = re.sub(r'^mode\s*=.*\n', '', block, flags=re.M)
-    block = re.sub(r'^discharge\s*=.*\n', '', block, flags=re.M)
-    block = re.sub(r'^velocity\s*=.*\n', '', block, flags=re.M)
-    block = re.sub(r'^depth_(gauge_offset|relaxation)\s*=.*\n', '', block, flags=re.M)
-    block = block.rstrip("\n") + f"\nmode = \"depth\"\nvelocity = {vel!r}\n\n"
-    return (f"# Derived by study/stability.py from {scene.mps_case.name}: fixed inlet particles\n"
-            f"# (the paper's original variant) at depth {depth} m, u = q/depth = {vel:.5g} m/s.\n"
-            + text[:m.start(1)] + block + text[m.end(1):])
 
 
 def _num(v):
@@ -364,7 +344,6 @@ def run_stability(scene, methods, jobs=1, end_time=None, threads=1, results=None
 
 
 def write_outputs(out, scene, sweeps, rows, meta):
-    from .report import write_csv, _table
     out.mkdir(parents=True, exist_ok=True)
     base = ["sweep", "method", "run", "baseline"]
     write_csv(out / "stability.csv", rows, base)
@@ -418,16 +397,9 @@ def write_outputs(out, scene, sweeps, rows, meta):
             "class", "failed at [s]", "wall [s]", "steps",
             "Δt bound (last)" if sw.method == "mps" else "max Co reached", "surface dev. [m]"] + \
             (["density err."] if sw.method == "mps" else []) + ["q_out", "reason"]
-        md += [f"## {sw.name}", "", _table(head, body), ""]
+        md += [f"## {sw.name}", "", markdown_table(head, body), ""]
     write_text(out / "stability.md", "\n".join(md))
     write_json(out / "stability.json", meta)
-
-
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def _label(method, p):
@@ -436,7 +408,7 @@ def _label(method, p):
 
 
 def plot_map(path, scene_name, method, sweeps, rows):
-    plt = _plt()
+    plt = pyplot()
     from matplotlib.patches import Patch, Rectangle
     n = len(sweeps)
     fig, axes = plt.subplots(1, n, figsize=(4.4 * n, 3.8), squeeze=False)
@@ -483,7 +455,7 @@ def plot_time_to_failure(path, scene_name, sweeps, rows):
     failed = [r for r in rows if r["class"] == "failed" and r.get("failure_time_s") is not None]
     if not failed:
         return None
-    plt = _plt()
+    plt = pyplot()
     sws = [s for s in sweeps if any(r["sweep"] == s.name for r in failed)]
     fig, axes = plt.subplots(1, len(sws), figsize=(4.4 * len(sws), 3.6), squeeze=False)
     for ax, sw in zip(axes.flat, sws):

@@ -27,11 +27,6 @@ from .runner import Context, run_many
 from .scenes import FOAM_LEVELS, LEVELS, level_order, load_scene, paired_scenes
 from .spec import RunSpec
 
-BASE_COLUMNS = ["scene", "method", "level", "run", "spacing_m", "size", "size_kind", "steps",
-                "sim_time_s", "target_end_s", "window_start_s", "window_end_s", "wall_s",
-                "solver_wall_s", "cpu_s", "max_rss_mb", "tree_rss_mb", "threads", "status",
-                "reason", "reused", "other_run", "hash"]
-
 
 def specs_for(scene, levels, methods, np_=1, end_time=None, sets=None, timeout_s=None):
     """The runs of a study. sets: {method: {key: value}}; MPS overrides other than the

@@ -15,10 +15,9 @@ from study.comparison import flatten, lines_copy, referenced_files
 from study.cache import RUN_JSON, cached
 from study.measure import measure
 from study.mps_run import MPS_RC
-from study.scenes import LEVELS, discharge_coefficient, load_scene
+from study.scenes import LEVELS, discharge_coefficient, fixed_inlet_case, load_scene
 from study.spec import foam_generated
-from study.stability import (classify, defaults, fixed_inlet_case, map_folder, same_flow_rule,
-                             short_reason, spec_for)
+from study.stability import classify, defaults, map_folder, same_flow_rule, short_reason, spec_for
 from study.vof_run import apply_foam_sets, copy_foam_case, parse_interfoam_log
 
 
