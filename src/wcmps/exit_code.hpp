@@ -1,5 +1,5 @@
 // The driver's exit codes, in one place: app/main.cpp returns them, run.cpp maps a
-// run's status to them, and study/runner.py's MPS_RC names them (tests/study/test_units
+// run's status to them, and study/mps_run.py's MPS_RC names them (tests/study/test_units
 // reads this file and holds that table to it). README, "The driver", explains each.
 #pragma once
 
