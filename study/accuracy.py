@@ -113,8 +113,9 @@ def frames_in(run_dir, window, eps=1e-6):
     return [(t, p) for t, p in pvd_frames(run_dir) if a - eps <= t <= b + eps]
 
 
-def read_vtp(path):
-    """A particle frame as {'x', 'y', 'kind', 'u', 'v', 'p'} numpy arrays."""
+def read_vtp(path, with_ids=False):
+    """A particle frame as {'x', 'y', 'kind', 'u', 'v', 'p'} numpy arrays, and 'id' and
+    'surface' (the free-surface flag) when with_ids (study/crest_rows.py follows particles)."""
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
     r = vtk.vtkXMLPolyDataReader()
@@ -124,10 +125,14 @@ def read_vtp(path):
     pd = o.GetPointData()
     xy = vtk_to_numpy(o.GetPoints().GetData())
     vel = vtk_to_numpy(pd.GetArray("velocity"))
-    return {"x": xy[:, 0].astype(float), "y": xy[:, 1].astype(float),
-            "kind": vtk_to_numpy(pd.GetArray("kind")).astype(int),
-            "u": vel[:, 0].astype(float), "v": vel[:, 1].astype(float),
-            "p": vtk_to_numpy(pd.GetArray("pressure")).astype(float)}
+    frame = {"x": xy[:, 0].astype(float), "y": xy[:, 1].astype(float),
+             "kind": vtk_to_numpy(pd.GetArray("kind")).astype(int),
+             "u": vel[:, 0].astype(float), "v": vel[:, 1].astype(float),
+             "p": vtk_to_numpy(pd.GetArray("pressure")).astype(float)}
+    if with_ids:
+        frame["id"] = vtk_to_numpy(pd.GetArray("id")).astype(np.int64)
+        frame["surface"] = vtk_to_numpy(pd.GetArray("free_surface")).astype(float)
+    return frame
 
 
 def load_frames(run_dir, window):

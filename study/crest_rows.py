@@ -21,6 +21,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
+from .accuracy import read_vtp
+
 G = 9.81
 RHO = 1000.0
 FLUID = 0
@@ -28,31 +30,12 @@ SOLID = (1, 2)
 DEFAULT_STATIONS = (-0.10, -0.06, -0.04, -0.03, -0.02, -0.01, 0.0, 0.02, 0.04)
 
 
-def read_frame(path):
-    """A particle frame as numpy arrays x, y, u, v, p, kind, id, surface."""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(str(path))
-    r.Update()
-    o = r.GetOutput()
-    pd = o.GetPointData()
-    xy = vtk_to_numpy(o.GetPoints().GetData())
-    vel = vtk_to_numpy(pd.GetArray("velocity"))
-    return {"x": xy[:, 0].astype(float), "y": xy[:, 1].astype(float),
-            "u": vel[:, 0].astype(float), "v": vel[:, 1].astype(float),
-            "p": vtk_to_numpy(pd.GetArray("pressure")).astype(float),
-            "kind": vtk_to_numpy(pd.GetArray("kind")).astype(int),
-            "id": vtk_to_numpy(pd.GetArray("id")).astype(np.int64),
-            "surface": vtk_to_numpy(pd.GetArray("free_surface")).astype(float)}
-
-
 def frames_of(run_dir, window, eps=1e-9):
     """[(time, frame)] of particles.pvd inside window, in time order."""
     run_dir = Path(run_dir)
     root = ET.parse(run_dir / "particles.pvd").getroot()
     listed = sorted((float(d.get("timestep")), run_dir / d.get("file")) for d in root.iter("DataSet"))
-    return [(t, read_frame(p)) for t, p in listed if window[0] - eps <= t <= window[1] + eps]
+    return [(t, read_vtp(p, with_ids=True)) for t, p in listed if window[0] - eps <= t <= window[1] + eps]
 
 
 def bed_height(frames, dl, x0):
