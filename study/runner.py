@@ -8,6 +8,7 @@ vof_run.py.
 """
 import os
 import shutil
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -48,7 +49,10 @@ class Context:
                 continue
             dst = folder / f"{exe.name}-{file_sha256(exe)[:16]}"
             if not dst.exists():
-                tmp = dst.with_name(dst.name + ".tmp")
+                # a temporary name of its own: two studies started together snapshot the same
+                # executable, and a shared name lets one move the other's half-written copy
+                fd, tmp = tempfile.mkstemp(dir=folder, prefix=dst.name + ".")
+                os.close(fd)
                 shutil.copy2(exe, tmp)
                 os.replace(tmp, dst)
             setattr(self, attr, dst)
@@ -57,15 +61,18 @@ class Context:
             sha = json_sha256([file_sha256(e) for e in exes])[:16]
             dst = folder / f"foam-solvers-{sha}"
             if not dst.exists():
-                tmp = dst.with_name(dst.name + ".tmp")
-                shutil.rmtree(tmp, ignore_errors=True)
-                tmp.mkdir()
+                tmp = Path(tempfile.mkdtemp(dir=folder, prefix=dst.name + "."))
                 for e in exes:
                     shutil.copy2(e, tmp / e.name)
                 st = self.foam_solvers.parent / "status"
                 if st.is_file():
                     shutil.copy2(st, tmp / "status")
-                os.replace(tmp, dst)
+                try:
+                    os.replace(tmp, dst)
+                except OSError:  # another study put the same snapshot there first
+                    shutil.rmtree(tmp, ignore_errors=True)
+                    if not dst.is_dir():
+                        raise
             self.foam_solvers = dst.resolve()
         return self
 

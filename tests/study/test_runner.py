@@ -4,6 +4,7 @@ executable changed, an interrupted run redone, and a run that goes unstable clas
 'failed' with the solver's reason and the time it failed."""
 import os
 import shutil
+import threading
 import unittest
 
 from helpers import SCENE, TINY_END, TINY_MPS_SETS, TempDir, context, need_wcmps
@@ -80,6 +81,27 @@ class MpsRuns(TempDir, unittest.TestCase):
         self.assertTrue(snap.wcmps.is_file())
         self.assertTrue(snap.wcmps.name.startswith("wcmps-"))
         self.assertEqual(self.spec().key(snap), self.spec().key(self.ctx))
+
+    def test_studies_started_together_snapshot_the_same_executables(self):
+        # two studies launched at once used to share one temporary name, and one of them
+        # failed (FileNotFoundError) when the other moved the half-written copy away
+        folder = self.tmp / "bin-together"
+        results, errors = [], []
+
+        def snap():
+            try:
+                results.append(context().snapshot(folder))
+            except Exception as e:  # noqa: BLE001 - the test reports any failure
+                errors.append(e)
+        threads = [threading.Thread(target=snap) for _ in range(8)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        self.assertEqual(errors, [])
+        self.assertEqual(len({r.wcmps for r in results}), 1)
+        self.assertTrue(os.access(results[0].wcmps, os.X_OK))
+        self.assertEqual(sorted(p.name for p in folder.iterdir() if "." in p.name.split("-")[-1]), [])
 
     def test_interrupted_run_is_redone(self):
         d = self.tmp / "runs" / "x"
