@@ -21,21 +21,17 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from .accuracy import read_vtp
+from .accuracy import RHO, frames_in, read_vtp
+from .scenes import G
 
-G = 9.81
-RHO = 1000.0
 FLUID = 0
 SOLID = (1, 2)
 DEFAULT_STATIONS = (-0.10, -0.06, -0.04, -0.03, -0.02, -0.01, 0.0, 0.02, 0.04)
 
 
-def frames_of(run_dir, window, eps=1e-9):
-    """[(time, frame)] of particles.pvd inside window, in time order."""
-    run_dir = Path(run_dir)
-    root = ET.parse(run_dir / "particles.pvd").getroot()
-    listed = sorted((float(d.get("timestep")), run_dir / d.get("file")) for d in root.iter("DataSet"))
-    return [(t, read_vtp(p, with_ids=True)) for t, p in listed if window[0] - eps <= t <= window[1] + eps]
+def frames_of(run_dir, window):
+    """[(time, frame)] of particles.pvd inside window, in time order, ids and flags read too."""
+    return [(t, read_vtp(p, with_ids=True)) for t, p in frames_in(run_dir, window)]
 
 
 def bed_height(frames, dl, x0):
@@ -93,7 +89,7 @@ def row_heads(frames, dl, x0=0.0, stations=DEFAULT_STATIONS, bed_y=None, rho=RHO
             xs = seg[:, 1]
             if np.count_nonzero((xs[:-1] < x0) & (xs[1:] >= x0)) != 1:
                 continue  # not a single clean passage of x0
-            at0, gap0 = crossing(seg, x0)
+            at0, _ = crossing(seg, x0)
             row = int(math.floor((at0[2] - bed) / dl))
             values = []
             for s in stations:
