@@ -45,13 +45,14 @@ TEST(Scenes, FluidOverTheBedHasAFullSupport) {
     ASSERT_TRUE(c.bed);
     Solver solver(c, buildParticles(c));  // computes n at the initial positions
     const Particles& ps = solver.particles();
+    const WallDistance walls(c.walls);
     const double dl = c.spacing, n0 = solver.constants().density.n0;
     const FluidBlock& pool = c.fluid.front();
     int onBed = 0;
     double worst = 0.0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (!ps.isFluid(i)) continue;
-      const double wallDistance = fluidSideDistance(c.walls, ps.position(i));
+      const double wallDistance = walls.fluidSide(ps.position(i));
       // Half a cell from the wall line at least (the geometry layout's first row sits
       // exactly there, less the hydrostatic squeeze of the layer under it; the paper's
       // sits a spacing away).

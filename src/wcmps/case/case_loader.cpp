@@ -3,6 +3,7 @@
 #include "wcmps/boundaries/outflow.hpp"
 #include "wcmps/case/scene_bed.hpp"
 #include "wcmps/case/scene_builder.hpp"
+#include "wcmps/wall_distance.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -164,6 +165,7 @@ void readWalls(std::vector<TableReader> tables, CaseConfig& c) {
 }
 
 void readFluid(std::vector<TableReader> tables, CaseConfig& c, const Box& walls) {
+  const WallDistance wallDistance(c.walls);
   for (auto& t : tables) {
     FluidBlock b;
     b.min = t.vec2("min");
@@ -180,7 +182,7 @@ void readFluid(std::vector<TableReader> tables, CaseConfig& c, const Box& walls)
     for (int a = 0; a <= 20 && !b.clipToWalls; ++a)
       for (int k = 0; k <= 20; ++k) {
         const Vec2 q = b.min + (b.max - b.min).cwiseProduct(Vec2(a / 20.0, k / 20.0));
-        if (fluidSideDistance(c.walls, q) < -tol)
+        if (wallDistance.fluidSide(q) < -tol)
           t.fail("min", "fluid outside the walls: part of the block lies behind a wall (the solid side)");
       }
     t.finish();

@@ -48,21 +48,8 @@ OccupancyGrid occupancyOf(const Particles& ps, double spacing) {
 
 }  // namespace
 
-double fluidSideDistance(const std::vector<WallSpec>& walls, const Vec2& p) {
-  double best = std::numeric_limits<double>::infinity();
-  double chosen = best;
-  for (const auto& w : walls) {
-    const double d = asPolyline(w).signedDistance(p) * (w.fluidOnLeft ? 1.0 : -1.0);
-    if (std::abs(d) < best) {
-      best = std::abs(d);
-      chosen = d;
-    }
-  }
-  return chosen;
-}
-
 void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int dummyLayers,
-                      const std::vector<WallSpec>& allWalls, double shift, int subdivision) {
+                      const WallDistance& allWalls, double shift, int subdivision) {
   const geometry::Polyline line = asPolyline(wall);
   const double toSolid = wall.fluidOnLeft ? -1.0 : 1.0;  // offset sign towards the solid
   OccupancyGrid taken = occupancyOf(ps, spacing);
@@ -79,7 +66,7 @@ void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int d
       // Folded offsets (behind convex corners) come closer to the wall than the layer depth.
       if (line.distance(q) < depth - 0.4 * spacing) continue;
       // Behind another wall's fluid side would put solid inside the fluid.
-      if (fluidSideDistance(allWalls, q) > 0.4 * spacing) continue;
+      if (allWalls.fluidSide(q) > 0.4 * spacing) continue;
       if (taken.near(q, kMinSpacing * along)) continue;
       taken.insert(q);
       ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, q);
@@ -115,7 +102,7 @@ bool insideBlock(const FluidBlock& b, const Vec2& q) {
 }
 }  // namespace
 
-void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) {
+void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c, const WallDistance& walls) {
   const double dl = c.spacing, shift = c.cellShift();
   OccupancyGrid taken = occupancyOf(ps, dl);
   const std::size_t first = ps.size();
@@ -133,7 +120,7 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
       const geometry::Polyline line = asPolyline(w).offset((w.fluidOnLeft ? 1.0 : -1.0) * depth);
       for (const Vec2& q : line.resample(dl, shift)) {
         if (!insideBlock(block, q)) continue;
-        if (fluidSideDistance(c.walls, q) < depth - 0.25 * dl) continue;  // folded offset or another wall
+        if (walls.fluidSide(q) < depth - 0.25 * dl) continue;  // folded offset or another wall
         if (taken.near(q, kMinWallGap * dl)) continue;
         place(q);
       }
@@ -159,7 +146,7 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
   for (long j = j0; j <= j1; ++j)
     for (long i = i0; i <= i1; ++i) {
       const Vec2 q = origin + dl * Vec2(static_cast<double>(i), static_cast<double>(j));
-      if (fluidSideDistance(c.walls, q) < minDistance) continue;
+      if (walls.fluidSide(q) < minDistance) continue;
       if (taken.near(q, kMinWallGap * dl)) continue;
       place(q);
     }
@@ -181,8 +168,8 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
     // such a particle keeps its place; the paper's layout, a spacing off, is left as it was.
     if (shift > 0.0) {
       const Vec2 here = ps.position(i), there(ps.x[i], squeezed);
-      const double after = fluidSideDistance(c.walls, there);
-      if (after < (shift - 0.05) * dl && after < fluidSideDistance(c.walls, here)) continue;
+      const double after = walls.fluidSide(there);
+      if (after < (shift - 0.05) * dl && after < walls.fluidSide(here)) continue;
     }
     ps.y[i] = squeezed;
   }
@@ -190,8 +177,9 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c) 
 
 Particles buildParticles(const CaseConfig& c) {
   Particles ps;
-  for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, c.walls, c.cellShift(), c.wallSubdivision);
-  for (const auto& b : c.fluid) addFluidBlock(ps, b, c);
+  const WallDistance walls(c.walls);
+  for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, walls, c.cellShift(), c.wallSubdivision);
+  for (const auto& b : c.fluid) addFluidBlock(ps, b, c, walls);
   OpenBoundaries(c).addInitialParticles(ps);
   return ps;
 }

@@ -16,17 +16,15 @@
 #include "wcmps/case/case.hpp"
 #include "wcmps/geometry/polyline.hpp"
 #include "wcmps/particles.hpp"
+#include "wcmps/wall_distance.hpp"
 
 #include <vector>
 
 namespace wcmps {
 
-// Fluid-side signed distance to the nearest wall: positive on the fluid side.
-[[nodiscard]] double fluidSideDistance(const std::vector<WallSpec>& walls, const Vec2& p);
-
 void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int dummyLayers,
-                      const std::vector<WallSpec>& allWalls, double shift, int subdivision = 1);
-void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c);
+                      const WallDistance& allWalls, double shift, int subdivision = 1);
+void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c, const WallDistance& walls);
 
 [[nodiscard]] Particles buildParticles(const CaseConfig& c);
 
