@@ -56,46 +56,27 @@ WallDistance::~WallDistance() = default;
 WallDistance::WallDistance(WallDistance&&) noexcept = default;
 WallDistance& WallDistance::operator=(WallDistance&&) noexcept = default;
 
-double WallDistance::fluidSide(const Vec2& p) const {
-  const Index::Point at(p.x(), p.y());
-  struct Candidate {
-    Index::Ref ref;
-    double signedDistance;
-  };
-  const auto candidate = [&](const Index::Value& v) {
-    const WallSpec& wall = walls_[v.second.wall];
-    const double d = geometry::signedDistanceToSegment(wall.points, v.second.segment, p);
-    return Candidate{v.second, wall.fluidOnLeft ? d : -d};
-  };
-  // The k nearest segments, k doubled until the farthest of them is clearly farther than
-  // the nearest: every segment that could tie is then among them (almost always k = 2).
-  std::vector<Candidate> near;
-  for (unsigned k = 2;; k *= 2) {
-    std::vector<Index::Value> found;
-    index_->tree.query(bgi::nearest(at, k), std::back_inserter(found));
-    if (found.empty()) return std::numeric_limits<double>::infinity();  // no wall with a segment
-    near.clear();
-    for (const auto& v : found) near.push_back(candidate(v));
-    double closest = std::numeric_limits<double>::infinity(), farthest = 0.0;
-    for (const auto& c : near) {
-      closest = std::min(closest, std::abs(c.signedDistance));
-      farthest = std::max(farthest, std::abs(c.signedDistance));
-    }
-    if (found.size() < k || farthest > closest + kCandidateBand) break;
-  }
-  // The case's order: walls in file order, segments from each wall's first point.
-  std::sort(near.begin(), near.end(), [](const Candidate& a, const Candidate& b) {
-    return a.ref.wall != b.ref.wall ? a.ref.wall < b.ref.wall : a.ref.segment < b.ref.segment;
+namespace {
+struct Candidate {
+  std::uint32_t wall, segment;
+  double signedDistance;  // positive on the wall's fluid side
+};
+
+// The nearest of the candidates as the plain scan over the walls picks it: walls in file
+// order, each wall's segments from its first point, a later segment only if nearer by
+// more than kSegmentTie within a wall, a later wall only if nearer at all.
+double inCaseOrder(Candidate* first, Candidate* last) {
+  std::sort(first, last, [](const Candidate& x, const Candidate& y) {
+    return x.wall != y.wall ? x.wall < y.wall : x.segment < y.segment;
   });
   double best = std::numeric_limits<double>::infinity(), chosen = best;
-  for (std::size_t i = 0; i < near.size();) {
-    // This wall's nearest segment, as its polyline scan picks it.
+  for (Candidate* c = first; c != last;) {
     double wallBest = std::numeric_limits<double>::infinity(), wallChosen = wallBest;
-    const std::uint32_t wall = near[i].ref.wall;
-    for (; i < near.size() && near[i].ref.wall == wall; ++i)
-      if (std::abs(near[i].signedDistance) < wallBest - kSegmentTie) {
-        wallBest = std::abs(near[i].signedDistance);
-        wallChosen = near[i].signedDistance;
+    const std::uint32_t wall = c->wall;
+    for (; c != last && c->wall == wall; ++c)
+      if (std::abs(c->signedDistance) < wallBest - kSegmentTie) {
+        wallBest = std::abs(c->signedDistance);
+        wallChosen = c->signedDistance;
       }
     if (wallBest < best) {
       best = wallBest;
@@ -103,6 +84,47 @@ double WallDistance::fluidSide(const Vec2& p) const {
     }
   }
   return chosen;
+}
+
+// Whether the candidates hold every segment that could tie with the nearest: all there
+// are (fewer than asked), or the farthest of them clearly farther than the nearest.
+bool holdsEveryTie(const Candidate* first, const Candidate* last, std::size_t asked) {
+  double closest = std::numeric_limits<double>::infinity(), farthest = 0.0;
+  for (const Candidate* c = first; c != last; ++c) {
+    closest = std::min(closest, std::abs(c->signedDistance));
+    farthest = std::max(farthest, std::abs(c->signedDistance));
+  }
+  return static_cast<std::size_t>(last - first) < asked || farthest > closest + kCandidateBand;
+}
+}  // namespace
+
+double WallDistance::fluidSide(const Vec2& p) const {
+  const Index::Point at(p.x(), p.y());
+  const auto candidate = [&](const Index::Value& v) {
+    const WallSpec& wall = walls_[v.second.wall];
+    const double d = geometry::signedDistanceToSegment(wall.points, v.second.segment, p);
+    return Candidate{v.second.wall, v.second.segment, wall.fluidOnLeft ? d : -d};
+  };
+  // The three nearest segments, on the stack (this runs for every fluid particle each
+  // step): enough for the nearest point on a vertex two segments share, the usual tie.
+  constexpr std::size_t kFew = 3;
+  Index::Value few[kFew];
+  const std::size_t found = index_->tree.query(bgi::nearest(at, static_cast<unsigned>(kFew)), few);
+  if (found == 0) return std::numeric_limits<double>::infinity();  // no wall with a segment
+  Candidate near[kFew];
+  for (std::size_t i = 0; i < found; ++i) near[i] = candidate(few[i]);
+  if (holdsEveryTie(near, near + found, kFew)) return inCaseOrder(near, near + found);
+  // More segments as near (walls meeting at a point): ask for more until the farthest is
+  // clearly farther.
+  std::vector<Candidate> many;
+  for (std::size_t k = 2 * kFew;; k *= 2) {
+    std::vector<Index::Value> values;
+    index_->tree.query(bgi::nearest(at, static_cast<unsigned>(k)), std::back_inserter(values));
+    many.clear();
+    for (const auto& v : values) many.push_back(candidate(v));
+    if (holdsEveryTie(many.data(), many.data() + many.size(), k)) break;
+  }
+  return inCaseOrder(many.data(), many.data() + many.size());
 }
 
 }  // namespace wcmps
