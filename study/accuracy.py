@@ -34,7 +34,6 @@ import csv
 import io
 import math
 import os
-import re
 import subprocess
 import sys
 import time
@@ -44,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import (console_log, fmt, parse_sets, read_json, results_root, sets_hash, sets_tag,
+from .common import (console_log, fmt, parse_sets, results_root, sets_hash, sets_tag,
                      write_json, write_text)
 from .comparison import compare, hydraulics
 from . import executors

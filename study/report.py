@@ -7,7 +7,7 @@ from pathlib import Path
 
 from .common import ROOT, fmt, write_text
 from .comparison import curve_values
-from .scenes import LEAN_SUFFIX, level_order
+from .scenes import LEAN_SUFFIX
 
 METHOD_LABEL = {"mps": "WC-MPS", "vof": "interFoam (VOF)"}
 METHOD_STYLE = {"mps": dict(color="tab:blue", marker="o"), "vof": dict(color="tab:red", marker="s")}

@@ -30,13 +30,13 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
-from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, results_root, sets_tag,
+from .common import (console_log, fmt, have_openfoam, parse_sets, results_root, sets_tag,
                      variant_folder, wcmps_exe, write_json, write_text)
 from .comparison import compare, curve_values
 from . import executors
 from .report import markdown_table, pyplot, write_csv
 from .runner import Context, run_many
-from .scenes import FOAM_LEVELS, LEVELS, fixed_inlet_case, load_scene
+from .scenes import fixed_inlet_case, load_scene
 from .spec import RunSpec
 
 THRESHOLDS = {

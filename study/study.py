@@ -13,7 +13,6 @@ results/<scene>/
                                   runs are runs/mps_<level>_s<hash>, the VOF runs are shared
 """
 import argparse
-import math
 import os
 import sys
 import time

@@ -271,7 +271,7 @@ class Battery(TempDir, unittest.TestCase):
         self.assertEqual(acc.variant_name({"a": "1"}, "paper"), "paper")
         items = acc.specs([("ogee45_Hd", "ogee", "coarse", True, "")], {"mps.beta": "0.9"}, self.tmp)
         items0 = acc.specs([("ogee45_Hd", "ogee", "coarse", True, "")], {}, self.tmp)
-        (spec, d), (spec0, d0) = items[0], items0[0]
+        (spec, d), (_, d0) = items[0], items0[0]
         self.assertNotEqual(d, d0)
         self.assertIn("mps.beta=0.9", spec.inputs(Context(wcmps=__file__, compare=__file__))["sets"])
 

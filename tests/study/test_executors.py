@@ -10,7 +10,7 @@ from pathlib import Path
 
 from helpers import SCENE, TINY_END, TINY_MPS_SETS, TempDir, context, need_wcmps
 from study import executors as ex
-from study.common import ROOT, read_json, write_json
+from study.common import ROOT, write_json
 from study.cache import cached
 from study.runner import Context, run_many
 from study.scenes import load_scene
@@ -148,7 +148,6 @@ class Specs(TempDir, unittest.TestCase):
 
     def test_record_of_an_ended_job(self):
         sp = self.spec()
-        ctx = Context(wcmps=ROOT / "no-wcmps", compare=ROOT / "no-compare", nice=[])
         d = self.tmp / "runs" / sp.name
         d.mkdir(parents=True)
         out = self.tmp / "slurm-7_0.out"

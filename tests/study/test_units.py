@@ -1,7 +1,6 @@
 """Pure logic of the study layer: levels and windows, hashing rules, lines-file copies,
 log parsing, the classification, the observed order, the report files, and the
 measurement of a child process."""
-import math
 import sys
 import time
 import tomllib
@@ -10,7 +9,7 @@ from pathlib import Path
 
 from helpers import SCENE, TempDir
 from study import report
-from study.common import ROOT, read_json
+from study.common import ROOT
 from study.comparison import flatten, lines_copy, referenced_files
 from study.cache import RUN_JSON, cached
 from study.measure import measure
