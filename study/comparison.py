@@ -29,10 +29,54 @@ def referenced_files(lines_path):
     return out
 
 
-def lines_copy(template, spacing_m, bed_offset_m, dest):
-    """Write the template with absolute paths and the bed offset in spacings of spacing_m."""
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_PAIR = re.compile(r"^(\s*(start|end|y)\s*=\s*)\[\s*(" + _NUMBER + r")\s*,\s*(" + _NUMBER + r")\s*\]", re.M)
+
+
+def clip_lines_top(text, top):
+    """The lines file's text with nothing above y = top: a [[profile]]'s end brought down
+    onto its last sample point at or under top (its `points` cut to match, so the samples
+    kept are the same points as before), a [[surface]]'s search range `y = [lo, hi]` ended
+    at top. For a domain lower than the one the lines were drawn for (a lean scene's VOF
+    mesh): the points above it are air, which no scored quantity reads."""
+    blocks = re.split(r"(?m)^(?=\[)", text)
+    out = []
+    for block in blocks:
+        header = block.split("\n", 1)[0].strip()
+        pairs = {m.group(2): (float(m.group(3)), float(m.group(4))) for m in _PAIR.finditer(block)}
+        if header == "[[profile]]" and "start" in pairs and "end" in pairs:
+            (x0, y0), (x1, y1) = pairs["start"], pairs["end"]
+            mp = re.search(r"^\s*points\s*=\s*(\d+)", block, re.M)
+            n = int(mp.group(1)) if mp else None
+            if max(y0, y1) > top:
+                if y0 > top or n is None or y1 <= y0:
+                    raise ValueError(f"profile {block.splitlines()[1:2]} cannot be clipped to y <= {top}")
+                k = math.floor((top - y0) / (y1 - y0) * (n - 1) + 1e-9)
+                if k < 1:
+                    raise ValueError(f"profile {block.splitlines()[1:2]}: no sample under y = {top}")
+                t = k / (n - 1)
+                end = (x0 + t * (x1 - x0), y0 + t * (y1 - y0))
+                block = _PAIR.sub(lambda m: f"{m.group(1)}[{end[0]!r}, {end[1]!r}]"
+                                  if m.group(2) == "end" else m.group(0), block)
+                block = re.sub(r"^(\s*points\s*=\s*)\d+", lambda m: f"{m.group(1)}{k + 1}", block,
+                               count=1, flags=re.M)
+        elif header == "[[surface]]" and "y" in pairs and pairs["y"][1] > top:
+            lo = pairs["y"][0]
+            if lo >= top:
+                raise ValueError(f"surface search range starts above y = {top}")
+            block = _PAIR.sub(lambda m: f"{m.group(1)}[{lo!r}, {top!r}]" if m.group(2) == "y"
+                              else m.group(0), block)
+        out.append(block)
+    return "".join(out)
+
+
+def lines_copy(template, spacing_m, bed_offset_m, dest, clip_top=None):
+    """Write the template with absolute paths and the bed offset in spacings of spacing_m
+    (and, with clip_top, nothing above that y: clip_lines_top)."""
     template = Path(template)
     text = template.read_text()
+    if clip_top is not None:
+        text = clip_lines_top(text, clip_top)
 
     def absolute(m):
         p = Path(m.group(2))
@@ -63,8 +107,9 @@ def flatten(metrics):
 
 
 def compare(scene, ctx, out_dir, mps=None, vof=None, window=None, plots=True, force=False,
-            log=None):
-    """Compare an MPS run record and/or a VOF run record (from runner.execute) in out_dir.
+            log=None, clip_top=None):
+    """Compare an MPS run record and/or a VOF run record (from runner.execute) in out_dir,
+    on the scene's lines (clipped to y <= clip_top if given: lines_copy).
     Returns {'ok', 'reason', 'curves' (flatten()), 'out', 'reused'}."""
     out_dir = Path(out_dir)
     if scene.lines is None:
@@ -80,6 +125,8 @@ def compare(scene, ctx, out_dir, mps=None, vof=None, window=None, plots=True, fo
               "mps": mps["hash"] if mps else None, "vof": vof["hash"] if vof else None,
               "window": [w0, w1], "spacing": spacing, "bed_offset_m": bed_offset,
               "plots": plots}
+    if clip_top is not None:     # only then, so that every other comparison keeps its key
+        inputs["clip_top"] = clip_top
     key = json_sha256(inputs)
     rec = read_json(out_dir / COMPARE_JSON)
     if not force and rec and rec.get("hash") == key and rec.get("ok"):
@@ -88,7 +135,7 @@ def compare(scene, ctx, out_dir, mps=None, vof=None, window=None, plots=True, fo
     if out_dir.exists():
         shutil.rmtree(out_dir)
     out_dir.mkdir(parents=True)
-    lines = lines_copy(scene.lines, spacing, bed_offset, out_dir / "lines.toml")
+    lines = lines_copy(scene.lines, spacing, bed_offset, out_dir / "lines.toml", clip_top)
     cmd = ctx.nice + [str(ctx.compare), "--lines", str(lines), "--out", str(out_dir),
                       "--start", repr(float(w0)), "--end", repr(float(w1)),
                       "--spacing", repr(float(spacing)), "--python", PYTHON]

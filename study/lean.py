@@ -107,15 +107,27 @@ def rms_difference(a, b):
     return float(np.sqrt(np.mean((ya[ok] - yb[ok]) ** 2))) if ok.any() else math.nan
 
 
-def run_scores(scene, rec, method, ctx, out_root, log, with_halves=True):
-    """The comparisons of one run on its scene's lines: {'all'} and, with_halves, {'half1',
-    'half2'}, each {'hyd', 'ref', 'curves', 'window'} (a noise rerun needs only 'all')."""
+def vof_clip_top(full, lean, level):
+    """Where the lean scene's VOF domain is lower than the full one's ([mesh] top), the y
+    both are compared under: half a cell below the lean top (the lines were drawn for the
+    full domain; above the lean top there is only the full run's air). None otherwise."""
+    top_full, top_lean = full.mesh.get("top"), lean.mesh.get("top")
+    if top_full is None or top_lean is None or top_lean >= top_full:
+        return None
+    return top_lean - 0.5 * lean.spacing_at(level)
+
+
+def run_scores(scene, rec, method, ctx, out_root, log, with_halves=True, clip_top=None):
+    """The comparisons of one run on its scene's lines (clipped to y <= clip_top if given):
+    {'all'} and, with_halves, {'half1', 'half2'}, each {'hyd', 'ref', 'curves', 'window'}
+    (a noise rerun needs only 'all')."""
     win = scene.window_for(rec.get("target_end_s"))[:2]
     windows = (("all", win),) + (tuple(zip(("half1", "half2"), halves(win))) if with_halves else ())
     out = {}
     for tag, w in windows:
-        cmp = compare(scene, ctx, out_root / f"{rec['name']}_lean_{tag}", **{method: rec},
-                      window=w, plots=False, log=log)
+        folder = f"{rec['name']}_lean_{tag}" + (f"_under{clip_top:g}" if clip_top is not None else "")
+        cmp = compare(scene, ctx, out_root / folder, **{method: rec},
+                      window=w, plots=False, log=log, clip_top=clip_top)
         if not cmp.get("ok"):
             raise RuntimeError(f"{scene.name}/{rec['name']}: comparison failed: {cmp.get('reason')}")
         ref = {c: m.get(f"{method}_vs_reference") for c, m in cmp["curves"].items()}
@@ -260,15 +272,18 @@ def main(argv=None):
                     log(f"{name}: {method} {level}: a run failed ({fr.get('status')}, {lr.get('status')})")
                     failed += 1
                     continue
-                fs = run_scores(full_scene, fr, method, ctx, results / full_scene.name / "compare", log)
-                lsc = run_scores(lean_scene, lr, method, ctx, results / name / "compare", log)
+                top = vof_clip_top(full_scene, lean_scene, level) if method == "vof" else None
+                fs = run_scores(full_scene, fr, method, ctx, results / full_scene.name / "compare", log,
+                                clip_top=top)
+                lsc = run_scores(lean_scene, lr, method, ctx, results / name / "compare", log,
+                                 clip_top=top)
                 rr = [recs.get((full_scene.name, method, level, "rerun", i))
                       for i in range(len(NOISE_SETS[method]))]
                 if any(not (r and r.get("ok")) for r in rr):
                     log(f"{name}: {method} {level}: a noise rerun failed; the noise is that of the others")
                 rr = [r for r in rr if r and r.get("ok")]
                 rs = [run_scores(full_scene, r, method, ctx, results / full_scene.name / "compare", log,
-                                 with_halves=False) for r in rr]
+                                 with_halves=False, clip_top=top) for r in rr]
                 rows = judge(fs, lsc, ls, ps, rs)
                 costs = {"full": cost_of(fr), "lean": cost_of(lr)}
                 md, kept = render(name, method, level, costs, rows)

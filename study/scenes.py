@@ -46,6 +46,7 @@ class Scene:
     probes: dict = field(default_factory=dict)
     inlet: dict = field(default_factory=dict)
     output_interval: float = None   # [time] output_interval [s]
+    mesh: dict = field(default_factory=dict)    # [mesh]: the foam case's blockMesh layout
 
     @property
     def family(self):
@@ -182,7 +183,8 @@ def load_scene(name, mps_dir=None, foam_dir=None, lines_dir=None):
                  window=window, discharge=q, bed=case.get("bed", {}),
                  gauges={g["name"]: g["x"] for g in case.get("gauges", [])},
                  probes={p["name"]: tuple(p["position"]) for p in case.get("probes", [])},
-                 inlet=inlet, output_interval=case["time"].get("output_interval"))
+                 inlet=inlet, output_interval=case["time"].get("output_interval"),
+                 mesh=case.get("mesh", {}))
 
 
 def paired_scenes():

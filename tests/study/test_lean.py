@@ -9,6 +9,7 @@ import unittest
 import numpy as np
 
 from study import lean
+from study.comparison import clip_lines_top
 from study.scenes import energy_head, full_scene_name, load_scene
 
 
@@ -62,6 +63,33 @@ class LeanScenes(unittest.TestCase):
 
 
 class Acceptance(unittest.TestCase):
+    def test_lines_clipped_to_a_lower_top_keep_the_same_sample_points(self):
+        text = load_scene("ogee60_H100").lines.read_text()
+        full, clipped = tomllib.loads(text), tomllib.loads(clip_lines_top(text, 0.0975))
+
+        def samples(profile):
+            return np.linspace(profile["start"][1], profile["end"][1], profile["points"])
+        before, after = samples(full["profile"][0]), samples(clipped["profile"][0])
+        self.assertTrue(np.all(after <= 0.0975))
+        self.assertEqual(len(after), int(np.sum(before <= 0.0975)))
+        np.testing.assert_allclose(after, before[:len(after)], rtol=0, atol=1e-12)
+        self.assertEqual(clipped["surface"][0]["y"], [full["surface"][0]["y"][0], 0.0975])
+        self.assertEqual(clipped["surface"][0]["x"], full["surface"][0]["x"])
+        self.assertEqual(clipped["bed_pressure"], full["bed_pressure"])
+        self.assertEqual(clip_lines_top(text, 0.2), text)        # nothing above: unchanged
+        with self.assertRaises(ValueError):
+            clip_lines_top(text, -0.5)                           # the profile starts above it
+
+    def test_vof_lines_are_clipped_only_under_a_lower_lean_top(self):
+        full, lean_ = load_scene("ogee60_H100"), load_scene("ogee60_H100_lean")
+        top = lean_.mesh["top"]
+        if top < full.mesh["top"]:
+            self.assertAlmostEqual(lean.vof_clip_top(full, lean_, "medium"), top - 0.0025)
+            self.assertAlmostEqual(lean.vof_clip_top(full, lean_, "coarse"), top - 0.005)
+        else:
+            self.assertIsNone(lean.vof_clip_top(full, lean_, "medium"))
+        self.assertIsNone(lean.vof_clip_top(full, full, "medium"))
+
     def test_rms_difference_on_shared_and_interpolated_stations(self):
         x = np.linspace(0, 1, 11)
         self.assertAlmostEqual(lean.rms_difference((x, x + 0.5), (x, x)), 0.5)
