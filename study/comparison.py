@@ -49,11 +49,14 @@ def clip_lines_top(text, top):
             mp = re.search(r"^\s*points\s*=\s*(\d+)", block, re.M)
             n = int(mp.group(1)) if mp else None
             if max(y0, y1) > top:
+                mn = re.search(r'^\s*name\s*=\s*"([^"]*)"', block, re.M)
+                name = mn.group(1) if mn else "?"
                 if y0 > top or n is None or y1 <= y0:
-                    raise ValueError(f"profile {block.splitlines()[1:2]} cannot be clipped to y <= {top}")
+                    raise ValueError(f"profile '{name}' cannot be clipped to y <= {top} (it must rise "
+                                     "from a start under it, with `points` given)")
                 k = math.floor((top - y0) / (y1 - y0) * (n - 1) + 1e-9)
                 if k < 1:
-                    raise ValueError(f"profile {block.splitlines()[1:2]}: no sample under y = {top}")
+                    raise ValueError(f"profile '{name}': no sample point under y = {top}")
                 t = k / (n - 1)
                 end = (x0 + t * (x1 - x0), y0 + t * (y1 - y0))
                 block = _PAIR.sub(lambda m: f"{m.group(1)}[{end[0]!r}, {end[1]!r}]"

@@ -77,7 +77,7 @@ class Acceptance(unittest.TestCase):
         self.assertEqual(clipped["surface"][0]["x"], full["surface"][0]["x"])
         self.assertEqual(clipped["bed_pressure"], full["bed_pressure"])
         self.assertEqual(clip_lines_top(text, 0.2), text)        # nothing above: unchanged
-        with self.assertRaises(ValueError):
+        with self.assertRaisesRegex(ValueError, "profile 'crest'"):
             clip_lines_top(text, -0.5)                           # the profile starts above it
 
     def test_vof_lines_are_clipped_only_under_a_lower_lean_top(self):
