@@ -2,6 +2,7 @@
 and targets and its own approach height; the acceptance passes what differs by less than
 max(noise, 1 %) and fails what differs by more, on synthetic comparisons whose answer is
 known."""
+import dataclasses
 import math
 import tomllib
 import unittest
@@ -82,12 +83,11 @@ class Acceptance(unittest.TestCase):
 
     def test_vof_lines_are_clipped_only_under_a_lower_lean_top(self):
         full, lean_ = load_scene("ogee60_H100"), load_scene("ogee60_H100_lean")
-        top = lean_.mesh["top"]
-        if top < full.mesh["top"]:
-            self.assertAlmostEqual(lean.vof_clip_top(full, lean_, "medium"), top - 0.0025)
-            self.assertAlmostEqual(lean.vof_clip_top(full, lean_, "coarse"), top - 0.005)
-        else:
-            self.assertIsNone(lean.vof_clip_top(full, lean_, "medium"))
+        lower = dataclasses.replace(lean_, mesh=dict(lean_.mesh, top=0.10))
+        self.assertAlmostEqual(lean.vof_clip_top(full, lower, "medium"), 0.10 - 0.0025)
+        self.assertAlmostEqual(lean.vof_clip_top(full, lower, "coarse"), 0.10 - 0.005)
+        self.assertEqual(lean_.mesh["top"], full.mesh["top"])       # the committed lean top
+        self.assertIsNone(lean.vof_clip_top(full, lean_, "medium"))
         self.assertIsNone(lean.vof_clip_top(full, full, "medium"))
 
     def test_rms_difference_on_shared_and_interpolated_stations(self):
