@@ -367,6 +367,23 @@ def gauge_metrics(eta, x, q, bed, hd):
             "C_error_pct": 100.0 * (c / cw - 1.0)}
 
 
+def ogee_gauges(scene, run_dir, window, bed):
+    """{gauge: gauge_metrics} of an ogee run at each of its [[gauges]]: η the time mean of
+    probes.csv NAME.eta over window (its std as eta_std_m), H_e and C from it on the bed."""
+    hd = scene.bed["design_head"]
+    pr = read_probes(run_dir)
+    out = {}
+    for name, x in scene.gauges.items():
+        eta, eta_std = window_mean(pr, f"{name}.eta", window)
+        out[name] = dict(gauge_metrics(eta, x, scene.discharge, bed, hd), eta_std_m=eta_std)
+    return out
+
+
+def head_gauge(gauges):
+    """The gauge C is read at: 'head', else the first."""
+    return gauges.get("head") or next(iter(gauges.values()))
+
+
 def crest_bottom_row(frames, dl, bed, x0=0.0, half_width=None):
     """Mean |u| and height of the lowest fluid row over the crest: per frame the fluid
     particles with |x - x0| <= half_width (default 0.75 Δl), their height above the bed
@@ -558,14 +575,8 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
     elif kind == "ogee":
         hd = scene.bed["design_head"]
         q = scene.discharge
-        pr = read_probes(out_dir)
-        res["gauges"] = {}
-        for name, x in scene.gauges.items():
-            eta, eta_std = window_mean(pr, f"{name}.eta", win)
-            g = gauge_metrics(eta, x, q, bed, hd)
-            g["eta_std_m"] = eta_std
-            res["gauges"][name] = g
-        head = res["gauges"].get("head") or next(iter(res["gauges"].values()))
+        res["gauges"] = ogee_gauges(scene, out_dir, win, bed)
+        head = head_gauge(res["gauges"])
         frames = load_frames(out_dir, win)
         speed, y_row, h_row, n = crest_bottom_row(frames, dl, bed)
         he = head["H_e_m"]
@@ -593,18 +604,19 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
     return res
 
 
-def nappe_scores(scene, rec, ctx, results, win, log):
+def nappe_scores(scene, rec, ctx, results, win, log, method="mps"):
     """The comparison tool's scores against the lines' references (no plots; cached in
-    results/<scene>/compare/<run>_ref_acc) and the study's hyd.* checks from its surface."""
+    results/<scene>/compare/<run>_ref_acc) and the study's hyd.* checks from its surface,
+    of an MPS run record (or, with method="vof", of an interFoam one)."""
     if scene.lines is None:
         return {}
     cmp = compare(scene, ctx, results / scene.name / "compare" / f"{rec['name']}_ref_acc",
-                  mps=rec, window=win, plots=False, log=log)
+                  window=win, plots=False, log=log, **{method: rec})
     if not cmp.get("ok"):
         return {"compare_error": cmp.get("reason")}
-    out = {"ref": {}, "hyd": hydraulics(scene, cmp, "mps")}
+    out = {"ref": {}, "hyd": hydraulics(scene, cmp, method)}
     for curve, pairs in cmp["curves"].items():
-        m = pairs.get("mps_vs_reference")
+        m = pairs.get(f"{method}_vs_reference")
         if m:
             out["ref"][curve] = dict(m, kind=pairs.get("_kind"), reference=pairs.get("_reference"))
     return out
