@@ -16,7 +16,8 @@ set -u
 here=$(cd "$(dirname "$(readlink -f "$0")")" && pwd)
 foam=$(dirname "$here")
 root=$(dirname "$foam")
-cases_all="ogee45_H100 ogee45_H133 ogee45_Hd ogee60_H075 ogee60_H100 ogee60_H150 ogee60_Hd curvedBed_q1115 curvedBed_q0375"
+cases_all="ogee45_H100 ogee45_H133 ogee45_Hd ogee60_H075 ogee60_H100 ogee60_H150 ogee60_Hd curvedBed_q1115 curvedBed_q0375
+           ogee45_H050 ogee45_H075 ogee45_H150 ogee60_H050 ogee60_H133"
 
 [ $# -ge 2 ] || { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 wcmps=$1; mode=$2; shift 2

@@ -24,7 +24,9 @@ std::vector<std::string> caseFiles() {
 }
 
 const char* kScenes[] = {"ogee45_H100", "ogee45_H133", "ogee45_Hd", "ogee60_H075", "ogee60_H100", "ogee60_H150", "ogee60_Hd",
-                         "curvedBed_q1115", "curvedBed_q0375"};
+                         "curvedBed_q1115", "curvedBed_q0375",
+                         // the rating curve's scenes (scripts/rating)
+                         "ogee45_H050", "ogee45_H075", "ogee45_H150", "ogee60_H050", "ogee60_H133"};
 }  // namespace
 
 TEST(Scenes, EveryCaseFileChecks) {
@@ -35,7 +37,7 @@ TEST(Scenes, EveryCaseFileChecks) {
     EXPECT_NE(r.output.find("particles"), std::string::npos);
     ++checked;
   }
-  EXPECT_GE(checked, 13);
+  EXPECT_GE(checked, 23);
 }
 
 TEST(Scenes, FluidOverTheBedHasAFullSupport) {
