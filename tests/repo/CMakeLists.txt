@@ -8,3 +8,14 @@ add_test(NAME repo_no_outside_paths_self_test
   COMMAND ${REPO_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/no_outside_paths.sh --self-test)
 set_tests_properties(repo_no_outside_paths repo_no_outside_paths_self_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS repo)
+
+# No tracked file names a package archive (scripts/deps derives its deb-src entry from the
+# machine's apt sources), and that derivation on apt folders the test makes.
+add_test(NAME repo_no_archive_hosts
+  COMMAND ${REPO_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/no_archive_hosts.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME repo_no_archive_hosts_self_test
+  COMMAND ${REPO_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/no_archive_hosts.sh --self-test)
+add_test(NAME repo_apt_sources
+  COMMAND ${REPO_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/apt_sources.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo_no_archive_hosts repo_no_archive_hosts_self_test repo_apt_sources PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS repo)
