@@ -18,7 +18,6 @@ patterns=(
 )
 # The allow-list: "path<TAB>ERE on the line<TAB>why". Keep it short.
 allow=(
-  "scripts/bench-paired	mktemp -d /tmp/	a temporary folder made by mktemp, not a file of the workplace"
 )
 
 check() {
