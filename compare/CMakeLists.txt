@@ -22,10 +22,16 @@ foreach(dep IN ITEMS JsonCpp::JsonCpp)
   endif()
 endforeach()
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-# The Debian python3 has matplotlib and numpy; the one first on PATH may not.
-find_program(MPSVOF_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# The plot script's interpreter (the default of --python): the project's Python
+# (cmake/WcmpsPython.cmake), named even where it is not found; -DMPSVOF_PYTHON=... sets
+# another for this tool alone.
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/WcmpsPython.cmake)
 if(NOT MPSVOF_PYTHON)
-  set(MPSVOF_PYTHON /usr/bin/python3)
+  if(WCMPS_PYTHON)
+    set(MPSVOF_PYTHON "${WCMPS_PYTHON}")
+  else()
+    set(MPSVOF_PYTHON "${WCMPS_PYTHON_PATH}")
+  endif()
 endif()
 
 file(GLOB MPSVOF_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -10,6 +10,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+# The project's Python: Debian's, to which scripts/deps gives numpy, matplotlib and vtk (the
+# python3 first on PATH may lack them), else python3 on PATH. The same rule as
+# scripts/lib/python.sh (the shell scripts) and cmake/WcmpsPython.cmake (the comparison tool).
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else "python3"
 
 

@@ -12,8 +12,8 @@
 
 #include <iostream>
 
-#ifndef MPSVOF_PYTHON
-#define MPSVOF_PYTHON "/usr/bin/python3"
+#ifndef MPSVOF_PYTHON  // the build names the interpreter (cmake/WcmpsPython.cmake)
+#error "MPSVOF_PYTHON is not defined: build through compare/CMakeLists.txt"
 #endif
 #ifndef MPSVOF_PLOT_SCRIPT
 #define MPSVOF_PLOT_SCRIPT "plot_compare.py"

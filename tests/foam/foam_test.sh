@@ -16,7 +16,8 @@
 set -u
 what=$1; foam=$(cd "$2" && pwd); shift 2
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-py=python3; [ -x /usr/bin/python3 ] && py=/usr/bin/python3
+# shellcheck source-path=SCRIPTDIR source=../../scripts/lib/python.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../../scripts/lib/python.sh"  # py: the interpreter
 
 needFoam() {
     if ! command -v blockMesh > /dev/null || [ ! -f "$WM_PROJECT_DIR/etc/controlDict" ]; then

@@ -9,7 +9,7 @@
 set -uo pipefail
 
 repo=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}
-# shellcheck source=scripts/lib/apt-sources.sh
+# shellcheck source-path=SCRIPTDIR source=../../scripts/lib/apt-sources.sh
 source "$repo/scripts/lib/apt-sources.sh" || { echo "FAILED: cannot source scripts/lib/apt-sources.sh"; exit 1; }
 
 tmp=$(mktemp -d) || exit 1
