@@ -48,14 +48,13 @@ from .common import (console_log, fmt, parse_sets, results_root, sets_hash, sets
 from .comparison import compare, hydraulics
 from . import executors
 from .runner import Context, run_many
-from .scenes import G, LEAN_SUFFIX, LEVELS, discharge_coefficient, energy_head, level_order, load_scene
+from .scenes import (G, LEAN_SUFFIX, LEVELS, RHO, WES_C_DESIGN, WES_EXPONENT, discharge_coefficient,
+                     energy_head, level_order, load_scene)
 from .spec import RunSpec
 
-RHO = 1000.0
-# WES standard crest: C(H_e) = C_d (H_e/H_d)^0.12 (USACE HDC 111-3 / USBR; the exponent fits
-# the design curve for 0.5 < H_e/H_d < 1.5), C_d = 2.20 m^0.5/s at the design head.
-WES_C_DESIGN = 2.20
-WES_EXPONENT = 0.12
+# RHO, WES_C_DESIGN and WES_EXPONENT (the WES standard crest's C(H_e) = C_d (H_e/H_d)^0.12,
+# C_d = 2.20 m^0.5/s) are study.scenes' and importable from here too.
+WES_CURVE = f"{WES_C_DESIGN:.2f} (H_e/H_d)^{WES_EXPONENT:g}"     # "2.20 (H_e/H_d)^0.12", for the tables
 # Martin & Moyce (1952) plot Z* = x/a against T* = t sqrt(2g/a); the battery prints Z* at
 # these T* (no digitised table of the measurements is kept here).
 DAM_T_STAR = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
@@ -350,7 +349,7 @@ def dambreak_metrics(frames, dl, x_wall, width, x_end=None, t_star=DAM_T_STAR, g
 
 
 def wes_coefficient(he, hd):
-    """WES standard crest: C = 2.20 (H_e/H_d)^0.12 m^0.5/s."""
+    """WES standard crest: C = WES_C_DESIGN (H_e/H_d)^WES_EXPONENT = 2.20 (H_e/H_d)^0.12 m^0.5/s."""
     return WES_C_DESIGN * (he / hd) ** WES_EXPONENT
 
 
@@ -777,7 +776,7 @@ def render(entries, meta):
               "η: the time-mean surface above the crest apex at the gauge (probes.csv NAME.eta: "
               "the top fluid particle within Δl of x + Δl/2). H_e = η + U²/2g, U = q/(η − y_bed) "
               "(y_bed from `wcmps geometry --csv`). C = q/H_e^1.5 at each gauge, against the WES "
-              "C = 2.20 (H_e/H_d)^0.12 at that H_e/H_d. Crest row: mean |u| of the lowest fluid "
+              f"C = {WES_CURVE} at that H_e/H_d. Crest row: mean |u| of the lowest fluid "
               "row over the crest (|x| ≤ 0.75 Δl) against √(2g(H_e − y)) at that row's height, "
               "H_e of the head gauge. Area fraction: N Δl² of the fluid particles with |x| < Δl "
               "over the area between the bed and the surface (top particle + Δl/2) there; 1 = "
@@ -821,12 +820,12 @@ def render(entries, meta):
                     put(e, f"ogee.{gname}.eta", gm["eta_m"], unit="m", note="surface above the crest apex")
                     put(e, f"ogee.{gname}.H_e", gm["H_e_m"], unit="m", note="eta + U^2/2g")
                     put(e, f"ogee.{gname}.C", gm["C"], reference=gm["C_wes"], error_pct=gm["C_error_pct"],
-                        unit="m^0.5/s", note="WES 2.20 (H_e/H_d)^0.12")
+                        unit="m^0.5/s", note=f"WES {WES_CURVE}")
             hv = m.get("head_volume")
             if hv and finite_(hv.get("C")):
                 put(e, "ogee.head.eta_volume", hv["eta_m"], unit="m", note="bed + N dl^2 / width")
                 put(e, "ogee.head.C_volume", hv["C"], reference=hv["C_wes"], error_pct=hv["C_error_pct"],
-                    unit="m^0.5/s", note="from the volume surface; WES 2.20 (H_e/H_d)^0.12")
+                    unit="m^0.5/s", note=f"from the volume surface; WES {WES_CURVE}")
             if m:
                 put(e, "ogee.crest_row_speed", cr.get("speed_ms"), reference=cr.get("ideal_ms"),
                     error_pct=100 * (cr["ratio"] - 1) if finite_(cr.get("ratio")) else None,

@@ -29,7 +29,7 @@ from .comparison import compare, curve_values
 from .report import METHOD_LABEL, markdown_table, pyplot, read_csv
 from . import executors
 from .runner import Context, run_many
-from .scenes import fixed_inlet_case, level_order, load_scene
+from .scenes import WES_C_BAND, fixed_inlet_case, level_order, load_scene
 from .spec import RunSpec
 from .study import tables_folder
 
@@ -368,7 +368,7 @@ STAND_INS = [
     "**Curved bed**: the bed is the project's stand-in hump with the paper's dimensions "
     "(`docs/method.md` §5), scored only on the paper's measured upstream depths 0.447 m (q = 0.1115) "
     "and 0.378 m (q = 0.0375) over the approach reach.",
-    "**Ogee head–discharge**: q = C H^1.5 with C ≈ 2.18–2.22 at H/H_d = 1 (USACE/USBR); "
+    f"**Ogee head–discharge**: q = C H^1.5 with C ≈ {WES_C_BAND[0]:.2f}–{WES_C_BAND[1]:.2f} at H/H_d = 1 (USACE/USBR); "
     "the energy head H_e is read at the upstream gauge.",
 ]
 

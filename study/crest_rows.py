@@ -21,8 +21,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from .accuracy import RHO, frames_in, read_vtp
-from .scenes import G
+from .accuracy import frames_in, read_vtp
+from .scenes import G, RHO
 
 FLUID = 0
 SOLID = (1, 2)

@@ -40,10 +40,9 @@ from .common import ROOT, console_log, results_root, sets_tag, write_json, write
 from .comparison import compare, curve_columns, hydraulics
 from . import executors
 from .runner import Context, run_many
-from .scenes import FOAM_LEVELS, G, LEAN_SUFFIX, LEVELS, full_scene_name, load_scene
+from .scenes import FOAM_LEVELS, G, LEAN_SUFFIX, LEVELS, RHO, full_scene_name, load_scene
 from .spec import RunSpec
 
-RHO = 1000.0
 FLOOR = 0.01        # the 1 % floor of the acceptance
 # The reruns that measure the full run's run-to-run noise: Courant 0.49 and 0.51 against the
 # default 0.5 of both methods ([time] courant; controlDict maxCo = maxAlphaCo).

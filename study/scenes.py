@@ -18,10 +18,18 @@ from .common import ROOT
 # Spacing / cell size relative to the case file's (medium) spacing.
 LEVELS = {"xcoarse": 4.0, "coarse": 2.0, "medium": 1.0, "fine": 0.5, "xfine": 0.25}
 FOAM_LEVELS = ("coarse", "medium", "fine")   # what foamCases/<scene>/Allrun -mesh accepts
-G = 9.81
+G = 9.81           # gravity [m/s²]
+RHO = 1000.0       # water density [kg/m³]
 
-# Ogee head-discharge: q = C H^1.5 with C = 2.18-2.22 m^0.5/s at H/H_d = 1 (method §5).
-WES_C_DESIGN = (2.18, 2.22)
+# Ogee head-discharge, q = C H_e^1.5 (method §5), the one source of the WES numbers:
+# - WES_C_BAND: the target of a scene at its design head, C = 2.18-2.22 m^0.5/s at
+#   H/H_d = 1 (USACE/USBR), what Scene.expectations scores against;
+# - WES_C_DESIGN, WES_EXPONENT: the WES standard crest's design curve C(H_e) =
+#   C_d (H_e/H_d)^0.12 (USACE HDC 111-3 / USBR; the exponent fits it for 0.5 < H_e/H_d < 1.5),
+#   C_d = 2.20 m^0.5/s at the design head (accuracy.wes_coefficient; re-exported there).
+WES_C_BAND = (2.18, 2.22)
+WES_C_DESIGN = 2.20
+WES_EXPONENT = 0.12
 # Curved bed: the paper's measured upstream depths (method §5, Sivakumaran et al. 1983).
 CURVED_BED_DEPTH = {"q1115": 0.447, "q0375": 0.378}
 
@@ -126,8 +134,9 @@ class Scene:
                     f"H_e at the upstream gauge x = {x_head:g} m", "x": x_head,
                     "half_width": 0.25 * hd, "upstream_height": self.upstream_height}
             if ratio is not None and abs(ratio - 1.0) < 1e-9:
-                item["target"] = WES_C_DESIGN
-                item["source"] = "WES crest at H/H_d = 1, q = C H^1.5, C = 2.18-2.22 (USACE/USBR)"
+                item["target"] = WES_C_BAND
+                item["source"] = ("WES crest at H/H_d = 1, q = C H^1.5, "
+                                  f"C = {WES_C_BAND[0]:.2f}-{WES_C_BAND[1]:.2f} (USACE/USBR)")
             out.append(item)
         if self.bed.get("type") == "hump" and q:
             m = re.search(r"_(q\d{4})", self.full_name)

@@ -11,9 +11,7 @@ from helpers import WCMPS, TempDir, need_compare, need_wcmps
 from study import accuracy as acc
 from study.common import ROOT
 from study.runner import Context
-from study.scenes import G, discharge_coefficient, energy_head, load_scene
-
-RHO = 1000.0
+from study.scenes import G, RHO, discharge_coefficient, energy_head, load_scene
 
 
 def frame(x, y, u=None, v=None, p=None, kind=None):

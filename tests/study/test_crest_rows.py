@@ -8,8 +8,9 @@ import unittest
 import numpy as np
 
 from study import crest_rows
+from study.scenes import G, RHO
 
-G, RHO, DL = 9.81, 1000.0, 0.005
+DL = 0.005
 SURFACE = 0.05  # the pressure is hydrostatic below it
 
 
