@@ -19,11 +19,11 @@ tolerance and bounding). The error is reported relative to V at the first step.
 Levels: the free-surface elevation at each vertical line of 'lines' is
 y_start + integral(alpha dy) along it (the water depth above the line's first point);
 heads and depths follow from the crest and bed elevations given in the sampling comments
-(see the 'stations' table below).
+(the SCENES table of this file).
 
---check-balance TOL      exit 1 when |balance error| / V_first > TOL
---check-continuity TOL   exit 1 when the largest 'sum local' continuity error > TOL
+Exit 0; 1 when a --check fails; 2 on bad arguments.
 """
+import argparse
 import glob
 import json
 import math
@@ -85,26 +85,35 @@ def lineLevel(path):
     return pts[0][0] + s
 
 
+def parser():
+    """The command line: the module docstring's first paragraph above the options, its
+    paragraphs after the usage lines below them."""
+    paras = __doc__.strip().split("\n\n")
+    ap = argparse.ArgumentParser(prog="foamSummary.py", description=paras[0],
+                                 epilog="\n\n".join(paras[2:]),
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("case", metavar="CASE", help="the case folder (Allrun: '.')")
+    ap.add_argument("--json", metavar="FILE", help="where the summary goes "
+                    "(default CASE/postProcessing/summary.json)")
+    ap.add_argument("--window", nargs=2, type=float, metavar=("T0", "T1"),
+                    help="the averaging window [s] of the discharges and levels "
+                         "(default: the last quarter of the run)")
+    ap.add_argument("--check-balance", type=float, metavar="TOL", dest="balance",
+                    help="exit 1 when |balance error| / V_first > TOL")
+    ap.add_argument("--check-continuity", type=float, metavar="TOL", dest="continuity",
+                    help="exit 1 when the largest 'sum local' continuity error > TOL")
+    return ap
+
+
 def main(argv):
-    args = argv[1:]
-    if not args or args[0] in ("-h", "--help"):
-        print(__doc__)
+    ap = parser()
+    if len(argv) < 2:      # no arguments: the help, as before argparse
+        ap.print_help()
         return 0
-    case = os.path.abspath(args[0])
-    opts = {"json": None, "window": None, "balance": None, "continuity": None}
-    i = 1
-    while i < len(args):
-        if args[i] == "--json":
-            opts["json"] = args[i + 1]; i += 2
-        elif args[i] == "--window":
-            opts["window"] = (float(args[i + 1]), float(args[i + 2])); i += 3
-        elif args[i] == "--check-balance":
-            opts["balance"] = float(args[i + 1]); i += 2
-        elif args[i] == "--check-continuity":
-            opts["continuity"] = float(args[i + 1]); i += 2
-        else:
-            print("foamSummary.py: unknown option %s" % args[i], file=sys.stderr)
-            return 2
+    opts = vars(ap.parse_args(argv[1:]))
+    if opts["window"] is not None:
+        opts["window"] = tuple(opts["window"])
+    case = os.path.abspath(opts["case"])
     name = os.path.basename(case)
     pp = os.path.join(case, "postProcessing")
     out = {"case": name}

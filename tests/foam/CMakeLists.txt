@@ -27,6 +27,15 @@ add_test(NAME foam_canary
   COMMAND bash ${FOAM_TEST} canary ${FOAM_CASES} ${CMAKE_BINARY_DIR}/openfoam)
 set_tests_properties(foam_canary PROPERTIES TIMEOUT 120)
 
+# foamCases/tools/foamSummary.py's command line and numbers on a case folder the test makes
+# (no OpenFOAM needed), under the project's Python.
+include(${PROJECT_SOURCE_DIR}/cmake/WcmpsPython.cmake)
+if(WCMPS_PYTHON)
+  add_test(NAME foam_summary_cli
+    COMMAND ${WCMPS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_foam_summary.py)
+  set_tests_properties(foam_summary_cli PROPERTIES TIMEOUT 120)
+endif()
+
 get_property(foam_tests DIRECTORY PROPERTY TESTS)
 # WCMPS_BUILD_DIR: Allrun (in the tests' temporary copies) finds <build>/openfoam/bin there.
 set_tests_properties(${foam_tests} PROPERTIES SKIP_RETURN_CODE 77 LABELS foam
