@@ -43,8 +43,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import (console_log, fmt, parse_sets, results_root, sets_hash, sets_tag,
-                     write_json, write_text)
+from .common import (add_study_arguments, console_log, fmt, results_root, sets_from_args, sets_hash,
+                     sets_tag, write_json, write_text)
 from .comparison import compare, hydraulics
 from . import executors
 from .runner import Context, run_many
@@ -898,20 +898,18 @@ def main(argv=None):
                     help="levels (coarse = 2 Δl of the case file, medium = its Δl, fine = Δl/2); "
                     "each scene runs those of its own (hydrostatic: medium, fine = Δl 0.02, "
                     "0.01 m; curved beds: coarse, medium) that fit --budget")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="case override for every run (wcmps --set; TOML value), part of the "
-                    "cache key and of the run folder's name")
-    ap.add_argument("--variant", help="name of the table (results/accuracy/NAME); default "
-                    "'default' without --set, else set-<hash>")
     ap.add_argument("--scenes", help="comma list, a subset of: " + ", ".join(s for s, _, _ in BATTERY))
     ap.add_argument("--only", help="comma list of SCENE:LEVEL pairs: a reduced battery "
                     "(e.g. ogee60_H100:coarse,hydrostatic:medium)")
-    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--budget", type=float, default=3600.0,
                     help="CPU seconds one run may be estimated to take (default 3600)")
-    ap.add_argument("--results", help="results folder (default results/)")
     ap.add_argument("--force", action="store_true", help="rerun even what the cache holds")
     ap.add_argument("--dry-run", action="store_true", help="print the plan and exit")
+    add_study_arguments(
+        ap, set_help="case override for every run (wcmps --set; TOML value), part of the "
+        "cache key and of the run folder's name",
+        variant_help="name of the table (results/accuracy/NAME); default "
+        "'default' without --set, else set-<hash>")
     executors.add_arguments(ap)
     a = ap.parse_args(argv)
     executor = executors.from_args(a, ap)
@@ -923,10 +921,7 @@ def main(argv=None):
     known = {s for s, _, _ in BATTERY}
     if scenes and any(s not in known for s in scenes):
         ap.error(f"unknown scene(s) {', '.join(s for s in scenes if s not in known)}")
-    try:
-        sets = parse_sets(a.set)
-    except ValueError as e:
-        ap.error(str(e))
+    sets = sets_from_args(a, ap)
     variant = variant_name(sets, a.variant)
     only = None
     if a.only:

@@ -23,8 +23,8 @@ import sys
 import time
 from pathlib import Path
 
-from .common import (console_log, fmt, have_openfoam, parse_sets, read_json, results_root, sets_tag,
-                     variant_folder, write_text)
+from .common import (add_study_arguments, console_log, fmt, have_openfoam, read_json, results_root,
+                     sets_from_args, sets_tag, variant_folder, write_text)
 from .comparison import compare, curve_values
 from .report import METHOD_LABEL, markdown_table, pyplot, read_csv
 from . import executors
@@ -490,20 +490,15 @@ def main(argv=None):
     ap.add_argument("--wall-law-levels", default="coarse,medium")
     ap.add_argument("--study-scenes", help="claim 3 scenes (default: every results/<scene>/runs.csv)")
     ap.add_argument("--claims", default="1,2,3", help="which claims (default 1,2,3)")
-    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--results", help="results folder (default results/)")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="case override for every MPS run (wcmps --set; TOML value); claim 3 reads "
-                    "the studies made with the same --set/--variant; writes results/claims_<variant>.md")
-    ap.add_argument("--variant", help="name of a --set variant (default set-<hash>)")
+    add_study_arguments(
+        ap, set_help="case override for every MPS run (wcmps --set; TOML value); claim 3 reads "
+        "the studies made with the same --set/--variant; writes results/claims_<variant>.md",
+        variant_help="name of a --set variant (default set-<hash>)")
     executors.add_arguments(ap)
     a = ap.parse_args(argv)
     executor = executors.from_args(a, ap)
-    try:
-        sets = parse_sets(a.set)
-    except ValueError as e:
-        ap.error(str(e))
+    sets = sets_from_args(a, ap)
     suffix = variant_folder("", sets, a.variant)  # "" for the default, "_<variant>" for a --set
     jobs = a.jobs or 1
     results = Path(a.results or results_root())

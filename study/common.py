@@ -197,6 +197,35 @@ def variant_folder(prefix, sets, variant=None):
     return f"{prefix}_{variant or 'set-' + sets_hash(sets)}"
 
 
+JOBS_HELP = ("runs side by side (default 1); with --executor slurm, at most this many jobs "
+             "at a time (default no limit)")
+LOCAL_JOBS_HELP = "runs side by side (default 1)"
+
+
+def add_study_arguments(ap, set_help=None, variant_help=None, jobs_help=JOBS_HELP):
+    """Adds the options the study entry points share (scripts/study, stability, claims,
+    accuracy, lean) to the argparse parser ap, in a group of their own, and returns it:
+    --jobs J and --results DIR always; --set KEY=VALUE (repeatable, a.set: a list; read it
+    with sets_from_args) and --variant NAME where set_help is given. Their help texts are the
+    tool's own: what the overrides apply to and where its tables go differ from tool to tool."""
+    g = ap.add_argument_group("runs and results (the options every study tool shares)")
+    g.add_argument("--jobs", type=int, metavar="J", help=jobs_help)
+    g.add_argument("--results", metavar="DIR",
+                   help="results folder (default results/, or $STUDY_RESULTS)")
+    if set_help is not None:
+        g.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
+        g.add_argument("--variant", metavar="NAME", help=variant_help)
+    return g
+
+
+def sets_from_args(a, ap):
+    """{key: value} of the parsed --set options; a malformed one is ap's usage error."""
+    try:
+        return parse_sets(a.set)
+    except ValueError as e:
+        ap.error(str(e))
+
+
 def parse_sets(items):
     """{key: value} of `--set key=value` options (wcmps --set; the value TOML)."""
     out = {}

@@ -23,7 +23,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
-from .common import PYTHON, ROOT, read_json, write_json
+from .common import JOBS_HELP as common_jobs_help, PYTHON, ROOT, read_json, write_json
 from .cache import RUN_JSON, SLURM_JSON, attach_accounting, cached
 from .measure import kill_all
 from .runner import estimated_cost, execute, failed_record, summary_line
@@ -47,8 +47,7 @@ def add_arguments(ap):
                    help="one more sbatch option, e.g. --sbatch-arg=--qos=short (repeatable)")
 
 
-JOBS_HELP = ("runs side by side (default 1); with --executor slurm, at most this many jobs "
-             "at a time (default no limit)")
+JOBS_HELP = common_jobs_help   # --jobs' help (study.common.add_study_arguments); kept importable here
 
 
 def from_args(a, ap):

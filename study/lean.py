@@ -36,9 +36,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import ROOT, console_log, results_root, sets_tag, write_json, write_text
+from .common import (LOCAL_JOBS_HELP, ROOT, add_study_arguments, console_log, results_root, sets_tag,
+                     write_json, write_text)
 from .comparison import compare, curve_columns, hydraulics
-from . import executors
 from .runner import Context, run_many
 from .scenes import FOAM_LEVELS, G, LEAN_SUFFIX, LEVELS, RHO, full_scene_name, load_scene
 from .spec import RunSpec
@@ -221,10 +221,9 @@ def main(argv=None):
                     ", ".join(lean_scenes()) + ")")
     ap.add_argument("--levels", default="medium", help="comma list (default medium)")
     ap.add_argument("--methods", default="mps", help="mps, vof or mps,vof (default mps)")
-    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--no-rerun", action="store_true", help="no noise rerun of the full scene "
                     "(the noise is then the window mean's only)")
-    ap.add_argument("--results", help="results folder (default results/)")
+    add_study_arguments(ap, jobs_help=LOCAL_JOBS_HELP)   # lean runs here only: no --executor
     a = ap.parse_args(argv)
     names = [s.strip() for s in a.scenes.split(",")] if a.scenes else lean_scenes()
     unknown = [s for s in names if s not in lean_scenes()]

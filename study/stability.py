@@ -30,8 +30,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
-from .common import (console_log, fmt, have_openfoam, parse_sets, results_root, sets_tag,
-                     variant_folder, wcmps_exe, write_json, write_text)
+from .common import (add_study_arguments, console_log, fmt, have_openfoam, results_root, sets_from_args,
+                     sets_tag, variant_folder, wcmps_exe, write_json, write_text)
 from .comparison import compare, curve_values
 from . import executors
 from .report import markdown_table, pyplot, write_csv
@@ -497,26 +497,21 @@ def main(argv=None):
         "stable / inaccurate / failed with the reason; writes results/<scene>/stability/."))
     ap.add_argument("scene")
     ap.add_argument("--methods", default="mps,vof")
-    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--np", type=int, default=1, help="threads / ranks per run (default 1)")
     ap.add_argument("--end-time", type=float, help="simulated end time of every run (default: the case's)")
     ap.add_argument("--sweeps", help="comma-separated sweep names (default all): "
                     "mps_C_ratio, mps_C_level, mps_beta, mps_inlet, vof_maxCo_mesh, vof_maxCo_nAlpha, "
                     "vof_maxCo_uncapped")
     ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit per run [s] (default 900)")
-    ap.add_argument("--results", help="results folder (default results/)")
     ap.add_argument("--dry-run", action="store_true", help="list the runs and stop")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="case override for every MPS run (wcmps --set; TOML value); the map "
-                    "goes to results/<scene>/stability_<variant>/")
-    ap.add_argument("--variant", help="name of a --set map's folder (default set-<hash>)")
+    add_study_arguments(
+        ap, set_help="case override for every MPS run (wcmps --set; TOML value); the map "
+        "goes to results/<scene>/stability_<variant>/",
+        variant_help="name of a --set map's folder (default set-<hash>)")
     executors.add_arguments(ap)
     a = ap.parse_args(argv)
     executor = executors.from_args(a, ap)
-    try:
-        mps_sets = parse_sets(a.set)
-    except ValueError as e:
-        ap.error(str(e))
+    mps_sets = sets_from_args(a, ap)
     scene = load_scene(a.scene)
     methods = [m for m in a.methods.split(",") if m]
     if "vof" in methods and not (scene.has_foam() and have_openfoam()):

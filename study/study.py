@@ -20,7 +20,8 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from . import executors, report
-from .common import console_log, have_openfoam, parse_sets, results_root, sets_tag, variant_folder, write_json
+from .common import (add_study_arguments, console_log, have_openfoam, results_root, sets_from_args, sets_tag,
+                     variant_folder, write_json)
 from .comparison import compare, hydraulics
 from .runner import Context, run_many
 from .scenes import FOAM_LEVELS, LEVELS, level_order, load_scene, paired_scenes
@@ -189,20 +190,18 @@ def main(argv=None):
                     + ", ".join(LEVELS) + " (VOF: coarse, medium, fine); default coarse,medium,fine")
     ap.add_argument("--methods", default="mps,vof", help="mps, vof or both (default)")
     ap.add_argument("--np", type=int, default=1, help="MPS threads / MPI ranks per run (default 1)")
-    ap.add_argument("--jobs", type=int, help=executors.JOBS_HELP)
     ap.add_argument("--end-time", type=float, help="simulated end time (default: the case's)")
     ap.add_argument("--timeout", type=float, help="wall-clock limit per run [s]")
-    ap.add_argument("--results", help="results folder (default results/)")
     ap.add_argument("--vof-mesh", choices=("cartesian", "bodyFitted"),
                     help="interFoam mesh type (Allrun -meshType): default body-fitted where the "
                          "reconstruct canary passes (the rebuilt solvers), else cartesian; "
                          "cartesian runs are named vof_<level>_cartesian")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="case override for every MPS run (wcmps --set; TOML value), e.g. "
-                    "'mps.scheme=\"paper\"'; the tables go to results/<scene>/study_<variant>/")
-    ap.add_argument("--variant", help="name of a --set study's folder (default set-<hash>)")
     ap.add_argument("--force", action="store_true", help="rerun even what the cache holds")
     ap.add_argument("--no-plots", action="store_true", help="no comparison plots (tables only)")
+    add_study_arguments(
+        ap, set_help="case override for every MPS run (wcmps --set; TOML value), e.g. "
+        "'mps.scheme=\"paper\"'; the tables go to results/<scene>/study_<variant>/",
+        variant_help="name of a --set study's folder (default set-<hash>)")
     executors.add_arguments(ap)
     a = ap.parse_args(argv)
     executor = executors.from_args(a, ap)
@@ -224,10 +223,7 @@ def main(argv=None):
     if scene.lines is None:
         ap.error(f"no compare/lines/{scene.name}.toml")
 
-    try:
-        mps_sets = parse_sets(a.set)
-    except ValueError as e:
-        ap.error(str(e))
+    mps_sets = sets_from_args(a, ap)
 
     log = console_log("study")
     done, code = executors.run_guarded(
