@@ -49,11 +49,11 @@ from .comparison import compare, hydraulics
 from . import executors
 from .runner import Context, run_many
 from .scenes import (G, LEAN_SUFFIX, LEVELS, RHO, WES_C_DESIGN, WES_EXPONENT, discharge_coefficient,
-                     energy_head, level_order, load_scene)
+                     energy_head, level_order, load_scene, wes_coefficient)
 from .spec import RunSpec
 
-# RHO, WES_C_DESIGN and WES_EXPONENT (the WES standard crest's C(H_e) = C_d (H_e/H_d)^0.12,
-# C_d = 2.20 m^0.5/s) are study.scenes' and importable from here too.
+# RHO, WES_C_DESIGN, WES_EXPONENT and wes_coefficient (the WES standard crest's
+# C(H_e) = C_d (H_e/H_d)^0.12, C_d = 2.20 m^0.5/s) are study.scenes' and importable from here too.
 WES_CURVE = f"{WES_C_DESIGN:.2f} (H_e/H_d)^{WES_EXPONENT:g}"     # "2.20 (H_e/H_d)^0.12", for the tables
 # Martin & Moyce (1952) plot Z* = x/a against T* = t sqrt(2g/a); the battery prints Z* at
 # these T* (no digitised table of the measurements is kept here).
@@ -346,11 +346,6 @@ def dambreak_metrics(frames, dl, x_wall, width, x_end=None, t_star=DAM_T_STAR, g
         else:
             out["Z_star"][f"{T:g}"] = math.nan
     return out
-
-
-def wes_coefficient(he, hd):
-    """WES standard crest: C = WES_C_DESIGN (H_e/H_d)^WES_EXPONENT = 2.20 (H_e/H_d)^0.12 m^0.5/s."""
-    return WES_C_DESIGN * (he / hd) ** WES_EXPONENT
 
 
 def gauge_metrics(eta, x, q, bed, hd):

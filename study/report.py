@@ -7,7 +7,7 @@ from pathlib import Path
 
 from .common import ROOT, fmt, write_text
 from .comparison import curve_values
-from .scenes import LEAN_SUFFIX
+from .scenes import LEAN_SUFFIX, WES_C_BAND, WES_C_DESIGN, WES_EXPONENT, energy_head, wes_coefficient
 
 METHOD_LABEL = {"mps": "WC-MPS", "vof": "interFoam (VOF)"}
 METHOD_STYLE = {"mps": dict(color="tab:blue", marker="o"), "vof": dict(color="tab:red", marker="s")}
@@ -174,6 +174,62 @@ def _save(plt, fig, axes, n, title, path):
     return path
 
 
+def _plain_number(v):
+    """A tick label without an exponent: 20, 0.0025, 1500."""
+    if v == 0 or not math.isfinite(v):
+        return f"{v:g}"
+    v = float(f"{v:.6g}")
+    digits = max(0, 5 - math.floor(math.log10(abs(v))))
+    return f"{v:.{digits}f}".rstrip("0").rstrip(".")
+
+
+def _short_log_ticks(lo, hi):
+    """Tick positions for a log axis from lo to hi with fewer than two powers of ten on it: the first
+    of 1-2-5, 1-2-3-5, 1...9 x 10^k, then evenly spaced round numbers, that puts three or more
+    ticks on it no closer together than an eighth of its length (so that plain labels fit)."""
+    span = math.log10(hi / lo)
+
+    def fits(ticks):
+        gaps = [math.log10(b / a) for a, b in zip(ticks, ticks[1:])]
+        return len(ticks) >= 3 and min(gaps) >= span / 8
+
+    k0, k1 = math.floor(math.log10(lo)), math.ceil(math.log10(hi))
+    tried = []
+    for subs in ((1, 2, 5), (1, 2, 3, 5), range(1, 10)):
+        tried.append([m * 10.0 ** k for k in range(k0, k1 + 1) for m in subs if lo <= m * 10.0 ** k <= hi])
+        if fits(tried[-1]):
+            return tried[-1]
+    from matplotlib.ticker import MaxNLocator
+    for nbins in (4, 6, 8):
+        tried.append([t for t in MaxNLocator(nbins=nbins, steps=[1, 2, 2.5, 5, 10]).tick_values(lo, hi)
+                      if lo <= t <= hi])
+        if fits(tried[-1]):
+            return tried[-1]
+    return max(tried[:3], key=len) or tried[-1]
+
+
+def _decades_on(lo, hi):
+    """How many powers of ten lie in [lo, hi]."""
+    return max(0, math.floor(math.log10(hi) + 1e-9) - math.ceil(math.log10(lo) - 1e-9) + 1)
+
+
+def _readable_log_axes(ax):
+    """On a log axis that spans less than a decade matplotlib labels the minor ticks in
+    scientific notation, and the labels run into each other ("2×10¹3×10¹4×10¹"); on one with
+    a single power of ten it labels that one only. On an axis with fewer than two powers of
+    ten, then: plain numbers at a few round positions. Call after the data are drawn (the
+    axis limits are final)."""
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
+    for axis, (lo, hi), scale in ((ax.xaxis, ax.get_xlim(), ax.get_xscale()),
+                                  (ax.yaxis, ax.get_ylim(), ax.get_yscale())):
+        lo, hi = min(lo, hi), max(lo, hi)
+        if scale != "log" or not (0 < lo < hi) or _decades_on(lo, hi) >= 2:
+            continue
+        axis.set_major_locator(FixedLocator(_short_log_ticks(lo, hi)))
+        axis.set_major_formatter(FuncFormatter(lambda v, _: _plain_number(v)))
+        axis.set_minor_formatter(NullFormatter())
+
+
 def _method_points(rows, method, x, key):
     """(x, rmse, level) of one method's runs that have a positive value of key, by x."""
     return sorted([(r[x], r[key], r["level"]) for r in rows
@@ -190,14 +246,82 @@ def _panels(rows, curve_info):
     return out
 
 
-def plot_speed_accuracy(path, scene_name, rows, curve_info, note="", cost="wall_s"):
-    """Error against wall seconds (or cost = "cpu_s"), one line per method, log axes,
-    points labelled by level."""
-    panels = _panels(rows, curve_info)
-    if not panels:
+def head_discharge_error_pct(row, scene):
+    """100 (C / C_WES - 1) of a run: C = the row's hyd.discharge_coefficient (the study's
+    C from the surface line at the head gauge), C_WES = the WES design curve
+    (scenes.wes_coefficient) at the run's own H_e / H_d, H_e from hyd.head_m. None where the
+    scene is no ogee or the row has no C."""
+    c, eta = row.get("hyd.discharge_coefficient"), row.get("hyd.head_m")
+    hd = (scene.bed or {}).get("design_head") if scene is not None else None
+    if not (hd and scene.discharge and isinstance(c, (int, float)) and isinstance(eta, (int, float))):
         return None
-    n = len(panels)
+    he = energy_head(eta, scene.discharge, scene.upstream_height)
+    if not (he > 0 and math.isfinite(c)):
+        return None
+    return 100.0 * (c / wes_coefficient(he, hd) - 1.0)
+
+
+def _at_design_head(scene):
+    """An ogee scene at H/H_d = 1, the one that Scene.expectations gives the band C = 2.18-2.22."""
+    ratio = scene.head_ratio()
+    return ratio is not None and abs(ratio - 1.0) < 1e-9
+
+
+def _cost_label(cost):
+    return "wall time of the run [s]" if cost == "wall_s" else "CPU time of the run [s]"
+
+
+def _plot_head_discharge(ax, rows, scene, cost):
+    """The head-discharge panel: C against WES in % (linear: 0 is the WES curve, the sign
+    says which side) against the run's cost; the band C = 2.18-2.22 at a design-head scene."""
+    for method, variant in (("mps", "full"), ("vof", "full"), ("mps", "lean"), ("vof", "lean")):
+        pts = sorted((r[cost], head_discharge_error_pct(r, scene), r["level"]) for r in rows
+                     if r["method"] == method and r.get("variant", "full") == variant and r.get(cost)
+                     and head_discharge_error_pct(r, scene) is not None)
+        if not pts:
+            continue
+        style = dict(METHOD_STYLE[method])
+        if variant == "lean":
+            style.update(markerfacecolor="none", linestyle="--")
+        ax.plot([p[0] for p in pts], [p[1] for p in pts],
+                label=METHOD_LABEL[method] + (" lean" if variant == "lean" else ""), **style)
+        for p in pts:
+            ax.annotate(p[2], (p[0], p[1]), textcoords="offset points", xytext=(4, 4),
+                        fontsize=8, color=METHOD_STYLE[method]["color"])
+    ax.axhline(0.0, color="0.3", linewidth=0.8)
+    if _at_design_head(scene):
+        lo, hi = (100.0 * (c / WES_C_DESIGN - 1.0) for c in WES_C_BAND)
+        ax.axhspan(lo, hi, color="0.85", zorder=0,
+                   label=f"C = {WES_C_BAND[0]:.2f}–{WES_C_BAND[1]:.2f} (H/H_d = 1)")
+    ax.set_xscale("log")
+    ax.set_xlabel(_cost_label(cost))
+    ax.set_ylabel("C against WES [%]")
+    ax.set_title("head–discharge: C = q / H_e^1.5\nagainst the WES curve "
+                 f"{WES_C_DESIGN:.2f} (H_e/H_d)^{WES_EXPONENT:g} at the run's H_e", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+
+
+def has_head_discharge(rows, scene, cost="wall_s"):
+    """Whether the speed-against-accuracy chart gets the head-discharge panel: an ogee scene
+    with runs that have the study's C and a cost."""
+    return scene is not None and any(r.get(cost) and head_discharge_error_pct(r, scene) is not None
+                                     for r in rows)
+
+
+def plot_speed_accuracy(path, scene_name, rows, curve_info, note="", cost="wall_s", scene=None):
+    """Error against wall seconds (or cost = "cpu_s"), one line per method, log axes,
+    points labelled by level; with the scene (an ogee) and runs that have the study's C,
+    one more panel: C against the WES curve in %."""
+    panels = _panels(rows, curve_info)
+    head_discharge = has_head_discharge(rows, scene, cost)
+    if not panels and not head_discharge:
+        return None
+    n = len(panels) + (1 if head_discharge else 0)
     plt, fig, axes = _grid(n, 4.6, 3.9)
+    if head_discharge:
+        _plot_head_discharge(list(axes.flat)[len(panels)], rows, scene, cost)
+        _readable_log_axes(list(axes.flat)[len(panels)])
     for ax, (curve, y, label) in zip(axes.flat, panels):
         info = curve_info[curve]
         for method, variant in (("mps", "full"), ("vof", "full"), ("mps", "lean"), ("vof", "lean")):
@@ -215,11 +339,12 @@ def plot_speed_accuracy(path, scene_name, rows, curve_info, note="", cost="wall_
                             fontsize=8, color=METHOD_STYLE[method]["color"])
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time of the run [s]" if cost == "wall_s" else "CPU time of the run [s]")
+        ax.set_xlabel(_cost_label(cost))
         ax.set_ylabel(f"RMSE [{info.get('unit') or ''}]")
         ax.set_title(f"{curve_label(curve, info)}\n{label}", fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
+        _readable_log_axes(ax)
     return _save(plt, fig, axes, n, f"{scene_name}: speed against accuracy (lower left is better){note}", path)
 
 
@@ -249,6 +374,7 @@ def plot_convergence(path, scene_name, rows, curve_info, ords):
         ax.set_title(curve_label(curve, info), fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
+        _readable_log_axes(ax)
     return _save(plt, fig, axes, n, f"{scene_name}: convergence (p = observed order, slope of log RMSE on log Δ)",
                  path)
 
@@ -355,9 +481,10 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
     ords = orders(rows, curve_info)
     ok_rows = [r for r in rows if r["status"] == "ok"]
     lean = lean_rows(scene.name, out.parent)
-    sa = plot_speed_accuracy(out / "speed_vs_accuracy.png", scene.name, ok_rows + lean, curve_info)
+    sa = plot_speed_accuracy(out / "speed_vs_accuracy.png", scene.name, ok_rows + lean, curve_info,
+                             scene=scene)
     sa_cpu = plot_speed_accuracy(out / "speed_vs_accuracy_cpu.png", scene.name, ok_rows + lean, curve_info,
-                                 note=" — CPU seconds", cost="cpu_s")
+                                 note=" — CPU seconds", cost="cpu_s", scene=scene)
     eq = equal_accuracy(ok_rows + lean, curve_info)
     cv = plot_convergence(out / "convergence.png", scene.name, ok_rows, curve_info, ords)
     md = [f"# Paired study: {scene.name}", "",
@@ -394,6 +521,13 @@ def write_all(out, scene, rows, curve_info, meta, by_run):
                "same height (cost of a given accuracy) or at the same abscissa (accuracy for a "
                "given cost). 'Against the other method's finest run' measures agreement, not "
                "truth.", ""]
+        if has_head_discharge(ok_rows + lean, scene):
+            md += [f"The last panel is the head–discharge relation: each run's C = q/H_e^1.5 (the "
+                   f"hydraulic check below) against the WES curve C = {WES_C_DESIGN:.2f} "
+                   f"(H_e/H_d)^{WES_EXPONENT:g} at that run's own H_e/H_d, in %; 0 is the curve, "
+                   "below it the run needs more head for its discharge"
+                   + (f", and the grey band is C = {WES_C_BAND[0]:.2f}–{WES_C_BAND[1]:.2f} at the "
+                      "design head." if _at_design_head(scene) else "."), ""]
         if sa_cpu:
             md += [f"The same against CPU seconds (less sensitive to what else runs on the "
                    f"machine): [{sa_cpu.name}]({sa_cpu.name}).", ""]

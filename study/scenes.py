@@ -239,3 +239,8 @@ def energy_head(eta, q, weir_height):
 def discharge_coefficient(eta, q, weir_height):
     he = energy_head(eta, q, weir_height)
     return q / he ** 1.5 if he > 0 else math.nan
+
+
+def wes_coefficient(he, hd):
+    """WES standard crest: C = WES_C_DESIGN (H_e/H_d)^WES_EXPONENT = 2.20 (H_e/H_d)^0.12 m^0.5/s."""
+    return WES_C_DESIGN * (he / hd) ** WES_EXPONENT

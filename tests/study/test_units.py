@@ -14,7 +14,7 @@ from study.comparison import flatten, lines_copy, referenced_files
 from study.cache import RUN_JSON, cached
 from study.measure import measure
 from study.mps_run import MPS_RC
-from study.scenes import LEVELS, discharge_coefficient, fixed_inlet_case, load_scene
+from study.scenes import LEVELS, discharge_coefficient, energy_head, fixed_inlet_case, load_scene, wes_coefficient
 from study.spec import foam_generated
 from study.stability import classify, defaults, map_folder, same_flow_rule, short_reason, spec_for
 from study.vof_run import apply_foam_sets, copy_foam_case, parse_interfoam_log
@@ -291,6 +291,58 @@ class Report(TempDir, unittest.TestCase):
         self.assertIn("![speed vs accuracy](speed_vs_accuracy.png)", md)
         self.assertIn("| WC-MPS | fine |", md)
         self.assertNotIn("crest_u", report.primary_curves(info))
+        self.assertNotIn("head–discharge", md)      # the rows have no C: no such panel
+
+    def test_head_discharge_panel(self):
+        """C against the WES curve at the run's own H_e/H_d, in %, from the rows' hyd.*."""
+        scene = load_scene(SCENE)
+        eta = 0.05
+        he = energy_head(eta, scene.discharge, scene.upstream_height)
+        c_wes = wes_coefficient(he, scene.bed["design_head"])
+        row = {"method": "mps", "level": "coarse", "wall_s": 10.0, "cpu_s": 12.0,
+               "hyd.head_m": eta, "hyd.discharge_coefficient": 0.95 * c_wes}
+        self.assertAlmostEqual(report.head_discharge_error_pct(row, scene), -5.0)
+        self.assertIsNone(report.head_discharge_error_pct({"hyd.head_m": eta}, scene))
+        self.assertIsNone(report.head_discharge_error_pct(row, load_scene("curvedBed_q1115")))
+        self.assertTrue(report.has_head_discharge([row], scene))
+        self.assertFalse(report.has_head_discharge([dict(row, wall_s=None)], scene))
+        # the chart with that panel only (no curve scored), and the report says what it is
+        rows = [dict(row, level=l, run=f"{m}_{l}", method=m, wall_s=w, status="ok", spacing_m=h,
+                     **{"hyd.discharge_coefficient": f * c_wes})
+                for m, fs in (("mps", (0.9, 0.95, 0.97)), ("vof", (0.97, 0.98, 0.99)))
+                for l, h, w, f in zip(("coarse", "medium", "fine"), (0.01, 0.005, 0.0025), (20, 30, 45), fs)]
+        self.assertTrue(report.plot_speed_accuracy(self.tmp / "sa.png", SCENE, rows, {}, scene=scene).is_file())
+        self.assertIsNone(report.plot_speed_accuracy(self.tmp / "none.png", SCENE, rows, {}))
+        meta = {"command": "test", "cpu_count": 2, "load_average": (1, 1, 1), "total_wall_s": 1}
+        report.write_all(self.tmp, scene, rows, {}, meta, {})
+        md = (self.tmp / "report.md").read_text()
+        self.assertIn("The last panel is the head–discharge relation", md)
+        self.assertIn("C = 2.18–2.22 at the design head", md)
+
+    def test_log_axes_under_a_decade_have_plain_labels(self):
+        """A log axis that spans less than a decade: a few plain labels, no 'a×10^b' minor
+        labels running into each other; one that spans more keeps matplotlib's labels."""
+        from matplotlib.ticker import LogFormatterSciNotation, NullFormatter
+        plt = report.pyplot()
+        fig, (ax, wide) = plt.subplots(1, 2)
+        ax.loglog([21, 28, 37, 45], [0.0031, 0.0024, 0.0019, 0.0022], "o-")
+        wide.loglog([2, 15, 120], [0.004, 0.001, 0.0004], "o-")
+        for a in (ax, wide):
+            report._readable_log_axes(a)
+        fig.canvas.draw()
+        for axis in (ax.xaxis, ax.yaxis):
+            labels = [t.get_text() for t in axis.get_ticklabels() if t.get_text()]
+            self.assertGreaterEqual(len(labels), 3, labels)
+            for text in labels:
+                self.assertRegex(text, r"^[0-9.]+$")
+            self.assertIsInstance(axis.get_minor_formatter(), NullFormatter)
+        self.assertEqual([t.get_text() for t in ax.xaxis.get_ticklabels() if t.get_text()],
+                         ["25", "30", "35", "40", "45"])
+        self.assertIsInstance(wide.xaxis.get_major_formatter(), LogFormatterSciNotation)
+        plt.close(fig)
+        self.assertEqual(report._plain_number(0.0025), "0.0025")
+        self.assertEqual(report._plain_number(1500.0), "1500")
+        self.assertEqual(report._plain_number(3e-5), "0.00003")
 
 
 class Cache(TempDir, unittest.TestCase):
