@@ -296,7 +296,7 @@ def series(table):
 def plot(path, table, meta):
     """C against H_e/H_d: one series per method and level, the WES curve, the design-head
     band 2.18-2.22 at H_e/H_d = 1. Writes path (.png) and the same figure as .pdf."""
-    from .scenes import WES_C_DESIGN
+    from .scenes import WES_C_BAND
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.0, 3.4))
     hd = meta["design_head_m"]
@@ -307,7 +307,7 @@ def plot(path, table, meta):
     xw = [lo + (hi - lo) * i / (n - 1) for i in range(n)]
     ax.plot(xw, [wes_coefficient(x * hd, hd) for x in xw], color="0.2", lw=1.2,
             label=r"WES, $C = 2.20\,(H_e/H_d)^{0.12}$")
-    ax.errorbar([1.0], [sum(WES_C_DESIGN) / 2], yerr=[[(WES_C_DESIGN[1] - WES_C_DESIGN[0]) / 2]],
+    ax.errorbar([1.0], [sum(WES_C_BAND) / 2], yerr=[[(WES_C_BAND[1] - WES_C_BAND[0]) / 2]],
                 fmt="none", ecolor="0.5", capsize=4, lw=1.0, label=r"USACE/USBR at $H_d$: 2.18–2.22")
     for (method, level), v in sorted(pts.items(), key=lambda kv: (METHODS.index(kv[0][0]), -LEVELS[kv[0][1]])):
         style = METHOD_STYLE[method]
