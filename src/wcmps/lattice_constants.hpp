@@ -5,6 +5,8 @@
 //   slope  = sum_{j != i} -W'(r_ij) r_ij   (the conservative gradient's normalisation)
 #pragma once
 
+#include "wcmps/kernel.hpp"
+
 namespace wcmps {
 
 struct LatticeConstants {
@@ -13,6 +15,6 @@ struct LatticeConstants {
   double slope = 0.0;   // sum of -W'(r) r over the lattice (dimensionless)
 };
 
-[[nodiscard]] LatticeConstants latticeConstants(double spacing, double re);
+[[nodiscard]] LatticeConstants latticeConstants(double spacing, double re, KernelShape shape = KernelShape::Mps);
 
 }  // namespace wcmps

@@ -7,13 +7,14 @@
 namespace wcmps {
 
 namespace {
-bool runsSweeps(Kind k) noexcept {
-  return k == Kind::Fluid || k == Kind::Wall || k == Kind::InflowFixed || k == Kind::InflowBuffer;
+bool runsSweeps(Kind k, bool withDummies) noexcept {
+  return k == Kind::Fluid || k == Kind::Wall || k == Kind::InflowFixed || k == Kind::InflowBuffer ||
+         (withDummies && k == Kind::Dummy);
 }
 }  // namespace
 
 void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double radius,
-                          std::size_t expectedPerParticle) {
+                          std::size_t expectedPerParticle, bool withDummies) {
   const std::size_t count = grid.activeCount();
   first_.resize(count);
   size_.resize(count);
@@ -37,7 +38,7 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
     const double* ys = ps.y.data();
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t before = used;
-      if (runsSweeps(ps.kind[i])) {
+      if (runsSweeps(ps.kind[i], withDummies)) {
         NeighbourGrid::IndexRange rows[3];
         const int nrows = grid.blockRows(xs[i], ys[i], rows);
         std::size_t candidates = 0;

@@ -11,8 +11,9 @@
 // built with radius r_e + dl still holds every pair closer than r_e at r*.
 //
 // Only particles that run a sweep get a list: fluid, wall, fixed-inlet and buffer
-// particles (the last three need n and p). Dummy particles have empty lists;
-// storage particles are not in the grid at all.
+// particles (the last three need n and p), and dummy particles when they carry a pressure
+// (withDummies: generalized walls, physics/wall_pressure.hpp); other dummy particles have
+// empty lists; storage particles are not in the grid at all.
 #pragma once
 
 #include "wcmps/neighbour_grid.hpp"
@@ -35,7 +36,8 @@ class NeighbourList {
 
   // expectedPerParticle sizes the buffers on the first build (about pi (radius/dl)^2),
   // so that later steps do not allocate.
-  void build(const Particles& ps, const NeighbourGrid& grid, double radius, std::size_t expectedPerParticle);
+  void build(const Particles& ps, const NeighbourGrid& grid, double radius, std::size_t expectedPerParticle,
+             bool withDummies = false);
 
   [[nodiscard]] Range of(std::size_t i) const noexcept { return {first_[i], first_[i] + size_[i]}; }
   // Calls f(j, dx, dy, r2) for every j of i's list closer than sqrt(radius2) at the

@@ -9,8 +9,9 @@ OperatorConstants operatorConstants(const CaseConfig& c) {
   k.spacing = c.spacing;
   k.reDensity = c.reDensityMetres();
   k.reLaplacian = c.reLaplacianMetres();
-  k.density = latticeConstants(c.spacing, k.reDensity);
-  k.laplacian = latticeConstants(c.spacing, k.reLaplacian);
+  k.shape = c.kernel;
+  k.density = latticeConstants(c.spacing, k.reDensity, k.shape);
+  k.laplacian = latticeConstants(c.spacing, k.reLaplacian, k.shape);
   k.solidWeight = 1.0 / c.wallSubdivision;
   return k;
 }

@@ -14,9 +14,10 @@ struct Scratch {
   std::vector<double> shiftX, shiftY;  // particle shifting, m
   std::vector<double> shiftU, shiftV;  // its velocity correction, m/s
   std::vector<double> pOld;            // density = "continuity": pressures at the start of the step
+  std::vector<double> pAdded;          // density = "continuity": the correction's share of p
   [[nodiscard]] std::size_t bytes() const noexcept {
     std::size_t total = 0;
-    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld}) total += a->capacity() * sizeof(double);
+    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded}) total += a->capacity() * sizeof(double);
     return total;
   }
   void resize(std::size_t n) {

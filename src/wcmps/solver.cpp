@@ -19,6 +19,10 @@ namespace wcmps {
 namespace {
 constexpr long kWallCheckInterval = 20;  // steps between the through-the-wall checks
 
+PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
+  return {c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity, c.volumeRelaxation};
+}
+
 class PhaseTimer {
  public:
   PhaseTimer(double& total) : total_(total), start_(omp_get_wtime()) {}
@@ -76,7 +80,8 @@ void Solver::updateNeighbours() {
   // Radius: the cell size, r_e + dl, so that the lists still hold every pair at the
   // predicted positions (see neighbour_list.hpp).
   const double ratio = grid_.cellSize() / config_.spacing;
-  neighbours_.build(particles_, grid_, grid_.cellSize(), static_cast<std::size_t>(std::numbers::pi * ratio * ratio) + 1);
+  neighbours_.build(particles_, grid_, grid_.cellSize(), static_cast<std::size_t>(std::numbers::pi * ratio * ratio) + 1,
+                    config_.wallPressure == WallPressure::Generalized);
 }
 
 void Solver::predict() {
@@ -106,8 +111,7 @@ void Solver::numberDensityAndPressure(double dt) {
   // n and the surface flags by eqs. (5) and (22) in both models (output, shifting).
   maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.pressure);
   if (continuity) {
-    const PressureEvolutionSettings settings{config_.eos, config_.densityDiffusion,
-                                             config_.pressure.form == PressureGradientForm::Conservative, config_.gravity};
+    const PressureEvolutionSettings settings = pressureEvolutionSettings(config_);
     // Buffer particles keep their prescribed pressure; fluid particles advance theirs
     // (at t = 0, dt = 0: the initial pressure stands).
     for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -115,8 +119,9 @@ void Solver::numberDensityAndPressure(double dt) {
     evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld);
   }
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
-  if (config_.wallPressure == WallPressure::Extrapolated)
-    extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative);
+  if (config_.wallPressure != WallPressure::Eos)
+    extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative,
+                            config_.wallPressure == WallPressure::Generalized);
   runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
 }
 
@@ -153,6 +158,8 @@ std::optional<Instability> Solver::correct() {
   }
   flow_.acceleration = accelerationMax;
   flow_.speed = speedMax;
+  if (config_.densityModel == DensityModel::Continuity)
+    addCorrectionDivergence(ps, neighbours_, constants_, pressureEvolutionSettings(config_), dt, scratch_);
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
   const auto i = static_cast<std::size_t>(firstBad);
   const double speed = std::hypot(ps.u[i], ps.v[i]);

@@ -98,6 +98,7 @@ max = [0.5, 0.2]
       {"mps.tension_floor", c.tensionFloorFraction},
       {"mps.surface_asymmetry", c.pressure.surfaceAsymmetry},
       {"mps.density_diffusion", c.densityDiffusion},
+      {"mps.volume_relaxation", c.volumeRelaxation},
       {"mps.shifting_coefficient", c.shiftingCoefficient},
       {"mps.wall_subdivision", static_cast<double>(c.wallSubdivision)},
       {"eos.ratio", c.eos.c0 / *c.uMax},
@@ -115,6 +116,7 @@ max = [0.5, 0.2]
       {"mps.wall_pressure", {c.wallPressure == WallPressure::Eos, "\"eos\""}},
       {"mps.wall_force", {!c.pressure.wallNormalOnly, "\"pairwise\""}},
       {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},
+      {"mps.kernel", {c.kernel == KernelShape::Mps, "\"mps\""}},
   };
   for (const auto& [key, expected] : choices) {
     ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "wcmps/geometry/bed_curve.hpp"
+#include "wcmps/kernel.hpp"
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/physics/eos.hpp"
 #include "wcmps/physics/pressure_settings.hpp"
@@ -37,7 +38,9 @@ enum class WallLayout { Geometry, BedLine };
 //  Extrapolated: the kernel mean of its fluid neighbours' pressure plus the hydrostatic
 //    difference, p_w = sum_f (p_f + rho0 g.(r_w - r_f)) W_wf / sum_f W_wf (static walls,
 //    in the spirit of Adami, Hu & Adams 2012); 0 with no fluid neighbour.
-enum class WallPressure { Eos, Extrapolated };
+//  Generalized: the same extrapolation for every solid layer, the dummy particles too, all
+//    of which then enter the pressure gradient (Adami et al.'s generalized wall).
+enum class WallPressure { Eos, Extrapolated, Generalized };
 
 // Negative pressure from the equation of state (20).
 //  Zero: clipped to zero everywhere (the paper's WC-MPS).
@@ -52,8 +55,13 @@ enum class Tension { Zero, Keep, Interior };
 //    (physics/pressure_evolution.hpp); no surface flag enters the pressure.
 enum class DensityModel { Summation, Continuity };
 
-// The paper's scheme and the project's default, as presets of the keys above.
-enum class Scheme { Default, Paper };
+// The paper's scheme, the project's default and the generalized-wall scheme, as presets
+// of the keys above and below.
+//  Generalized: the pressure evolved by the continuity equation with its own diffusion and
+//    relaxed to the volume where the kernel is full, generalized walls (every solid layer
+//    carries the fluid's extrapolated pressure), tension kept to a floor, and the Wendland
+//    weight over 3.5 dl for every sum (mpsCases/README.md, the [mps] table).
+enum class Scheme { Default, Paper, Generalized };
 
 struct WallSpec {
   std::string name;
@@ -148,6 +156,7 @@ struct CaseConfig {
   // MPS
   double reDensity = 2.1;    // in spacings: number density, gradient, divergence
   double reLaplacian = 3.1;  // in spacings: Laplacian
+  KernelShape kernel = KernelShape::Mps;  // the weight of every sum (kernel.hpp)
   PressureSettings pressure;  // beta, surface asymmetry, gradient form, wall force, correction
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e
   Scheme scheme = Scheme::Default;
@@ -161,6 +170,7 @@ struct CaseConfig {
   int wallSubdivision = 1;          // wall and dummy particles per spacing along a wall
   DensityModel densityModel = DensityModel::Summation;
   double densityDiffusion = 0.1;     // delta of physics/pressure_evolution.hpp
+  double volumeRelaxation = 0.0;     // physics/pressure_evolution.hpp: 0 off, else in diffusion times
   bool shifting = false;             // particle_shifting.hpp
   double shiftingCoefficient = 2.0;  // A of particle_shifting.hpp
   bool shiftingVelocityCorrection = true;

@@ -64,33 +64,44 @@ void readTurbulence(TableReader t, CaseConfig& c) {
   t.finish();
 }
 
+// The generalized-wall preset (case.hpp, Scheme::Generalized): the keys it sets.
+constexpr double kGeneralizedRadius = 3.5;          // r_e / dl of both radii
+constexpr double kGeneralizedTensionFloor = 0.1;    // x rho0 U^2
+constexpr double kGeneralizedVolumeRelaxation = 5.0;  // diffusion times
+
 void readMps(TableReader t, CaseConfig& c) {
-  c.reDensity = t.number("re_number_density", kDefaults.reDensity);
-  c.reLaplacian = t.number("re_laplacian", kDefaults.reLaplacian);
+  // The scheme is a preset: it chooses the defaults of the keys below, each of which
+  // may still be set on its own.
+  c.scheme = choice(t, "scheme", kDefaults.scheme,
+                    {{"default", Scheme::Default}, {"paper", Scheme::Paper}, {"generalized", Scheme::Generalized}});
+  const bool generalized = c.scheme == Scheme::Generalized;
+  c.kernel = choice(t, "kernel", generalized ? KernelShape::Wendland : kDefaults.kernel,
+                    {{"mps", KernelShape::Mps}, {"wendland", KernelShape::Wendland}});
+  c.reDensity = t.number("re_number_density", generalized ? kGeneralizedRadius : kDefaults.reDensity);
+  c.reLaplacian = t.number("re_laplacian", generalized ? kGeneralizedRadius : kDefaults.reLaplacian);
   for (auto [key, value] : {std::pair{"re_number_density", c.reDensity}, std::pair{"re_laplacian", c.reLaplacian}}) {
     if (!(value > 1.0)) t.fail(key, "r_e is in particle spacings and must exceed 1 (r_e > dl)");
     if (value > 10.0) t.fail(key, "r_e above 10 spacings is not a sensible MPS radius");
   }
   c.pressure.beta = t.openInterval("beta", 0.0, 1.0, kDefaults.pressure.beta);
-  // The scheme is a preset: it chooses the defaults of the keys below, each of which
-  // may still be set on its own.
-  c.scheme = choice(t, "scheme", kDefaults.scheme, {{"default", Scheme::Default}, {"paper", Scheme::Paper}});
   // The paper's preset: its wall particles on the bed line and the symmetric gradient.
   const bool paper = c.scheme == Scheme::Paper;
   c.wallLayout = choice(t, "wall_layout", paper ? WallLayout::BedLine : kDefaults.wallLayout,
                         {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
-  c.wallPressure = choice(t, "wall_pressure", kDefaults.wallPressure,
-                          {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated}});
+  c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Generalized : kDefaults.wallPressure,
+                          {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated},
+                           {"generalized", WallPressure::Generalized}});
+  c.pressure.dummyPressure = c.wallPressure == WallPressure::Generalized;
   c.pressure.form = choice(t, "pressure_gradient", paper ? PressureGradientForm::Symmetric : kDefaults.pressure.form,
                           {{"symmetric", PressureGradientForm::Symmetric},
                            {"min", PressureGradientForm::Minimum},
                            {"difference", PressureGradientForm::Difference},
                            {"conservative", PressureGradientForm::Conservative}});
   c.pressure.corrected = t.boolean("gradient_correction", kDefaults.pressure.corrected);
-  c.tension = choice(t, "negative_pressure", kDefaults.tension,
+  c.tension = choice(t, "negative_pressure", generalized ? Tension::Keep : kDefaults.tension,
                      {{"zero", Tension::Zero}, {"keep", Tension::Keep}, {"interior", Tension::Interior}});
   c.eos.clampNegative = c.tension == Tension::Zero;
-  c.tensionFloorFraction = t.number("tension_floor", kDefaults.tensionFloorFraction);
+  c.tensionFloorFraction = t.number("tension_floor", generalized ? kGeneralizedTensionFloor : kDefaults.tensionFloorFraction);
   if (c.tensionFloorFraction < 0.0) t.fail("tension_floor", "must be >= 0 (0: no limit)");
   c.wallSubdivision = static_cast<int>(t.integer("wall_subdivision", 1, 8, kDefaults.wallSubdivision));
   // A wall particle's own n counts its layer neighbours at dl/subdivision, which the
@@ -100,14 +111,16 @@ void readMps(TableReader t, CaseConfig& c) {
   c.pressure.surfaceAsymmetry = t.number("surface_asymmetry", kDefaults.pressure.surfaceAsymmetry);
   if (c.pressure.surfaceAsymmetry < 0.0) t.fail("surface_asymmetry", "must be >= 0 (0: eq. (22) alone)");
   c.pressure.wallNormalOnly = choice(t, "wall_force", kDefaults.pressure.wallNormalOnly, {{"pairwise", false}, {"normal", true}});
-  c.densityModel = choice(t, "density", kDefaults.densityModel,
+  c.densityModel = choice(t, "density", generalized ? DensityModel::Continuity : kDefaults.densityModel,
                           {{"summation", DensityModel::Summation}, {"continuity", DensityModel::Continuity}});
   c.densityDiffusion = t.number("density_diffusion", kDefaults.densityDiffusion);
   if (c.densityDiffusion < 0.0) t.fail("density_diffusion", "must be >= 0 (0: no pressure diffusion)");
+  c.volumeRelaxation = t.number("volume_relaxation", generalized ? kGeneralizedVolumeRelaxation : kDefaults.volumeRelaxation);
+  if (c.volumeRelaxation < 0.0) t.fail("volume_relaxation", "must be >= 0 (0: off; else the relaxation time in diffusion times)");
   // An EOS wall reads its own number density, which a continuity-carried fluid pressure
   // does not share: a wall particle beside the free surface would pull the water in.
   if (c.densityModel == DensityModel::Continuity && c.wallPressure == WallPressure::Eos)
-    t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\" (an EOS wall pressure reads its own number density)");
+    t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\" or \"generalized\" (an EOS wall pressure reads its own number density)");
   c.shifting = choice(t, "shifting", kDefaults.shifting, {{"none", false}, {"fickian", true}});
   c.shiftingCoefficient = t.positive("shifting_coefficient", kDefaults.shiftingCoefficient);
   c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", kDefaults.shiftingVelocityCorrection);

@@ -16,21 +16,29 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   const double compressibility = rho0 * c0 * c0;
   const double diffusivity = s.diffusion * 0.5 * re * c0;
   const double gx = s.gravity.x(), gy = s.gravity.y();
-  withOptions([&](auto slope, auto weighted) {
+  const bool relax = s.volumeRelaxation > 0.0;
+  // The pressure the divergence term alone would give a particle whose n moved from n0 to n:
+  // its rate is -rho0 c0^2 (scale) sum e_ij u_ij.r_ij = rho0 c0^2 (scale) dn/dt.
+  const double volumePressure = compressibility * divergenceScale;
+  // The relaxation time in units of the diffusion's time over the kernel, r_e^2 / nu_p.
+  const double inverseRelaxation = relax && diffusivity > 0.0 ? diffusivity / (s.volumeRelaxation * re * re) : 0.0;
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
+    using Weight = decltype(kernel);
 #pragma omp parallel for schedule(static)
     for (long il = 0; il < count; ++il) {
       const auto i = static_cast<std::size_t>(il);
       if (!ps.isFluid(i)) continue;
       const double ui = ps.u[i], vi = ps.v[i], pi = pOld[i];
       double divergence = 0.0, laplacian = 0.0;
+      bool nearSurface = ps.surface[i] != 0;
       // init-captures for clang (sweep_options.hpp)
       list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, rho0 = rho0, gx = gx, gy = gy](std::size_t j, double dx, double dy, double r2) {
         const Kind kj = ps.kind[j];
         if (kj == Kind::Storage) return;
-        double w = kernelWeightInside(r2, inverseRe);
+        double w = Weight::inside(r2, inverseRe);
         double e;  // the divergence's pair weight
         if constexpr (slope) {
-          e = kernelSlopeOverDistance(r2, inverseRe);
+          e = Weight::slopeOverDistance(r2, inverseRe);
         } else {
           e = w / r2;
         }
@@ -41,12 +49,57 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         }
         const double du = solid ? -ui : ps.u[j] - ui, dv = solid ? -vi : ps.v[j] - vi;
         divergence += (du * dx + dv * dy) * e;
-        if (!solid) laplacian += (pOld[j] - pi - rho0 * (gx * dx + gy * dy)) * w;
+        if (kj == Kind::Fluid) {
+          laplacian += (pOld[j] - pi - rho0 * (gx * dx + gy * dy)) * w;
+          nearSurface = nearSurface || ps.surface[j] != 0;
+        }
       });
-      ps.p[i] = s.eos.limitTension(
-          pi + dt * (-compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian));
+      double rate = -compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian;
+      if (relax && !nearSurface) rate += (volumePressure * (ps.n[i] - n0) - pi) * inverseRelaxation;
+      ps.p[i] = s.eos.limitTension(pi + dt * rate);
     }
-  }, s.slopeDivergence, k.solidWeight != 1.0);
+  }, s.slopeDivergence, k.solidWeight != 1.0); });
+}
+
+void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
+                             const PressureEvolutionSettings& s, double dt, Scratch& scratch) {
+  const std::vector<double>& ax = scratch.px;
+  const std::vector<double>& ay = scratch.py;
+  const auto count = static_cast<long>(list.count());
+  const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
+  const double divergenceScale = kDimensions / (s.slopeDivergence ? k.density.slope : k.density.n0);
+  const double factor = -s.eos.rho0 * s.eos.c0 * s.eos.c0 * dt * dt * divergenceScale;
+  // The new pressures go to a copy: a sweep reads its neighbours' old values.
+  std::vector<double>& added = scratch.pAdded;
+  added.assign(ps.size(), 0.0);
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
+    using Weight = decltype(kernel);
+#pragma omp parallel for schedule(static)
+    for (long il = 0; il < count; ++il) {
+      const auto i = static_cast<std::size_t>(il);
+      if (!ps.isFluid(i)) continue;
+      const double axi = ax[i], ayi = ay[i];
+      double divergence = 0.0;
+      // init-captures for clang (sweep_options.hpp)
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
+        const Kind kj = ps.kind[j];
+        if (kj == Kind::Storage) return;
+        double e;
+        if constexpr (slope) {
+          e = Weight::slopeOverDistance(r2, inverseRe);
+        } else {
+          e = Weight::inside(r2, inverseRe) / r2;
+        }
+        if constexpr (weighted) e *= k.weightOf(kj);
+        const bool moved = kj == Kind::Fluid;
+        const double du = moved ? ax[j] - axi : -axi, dv = moved ? ay[j] - ayi : -ayi;
+        divergence += (du * dx + dv * dy) * e;
+      });
+      added[i] = factor * divergence;
+    }
+  }, s.slopeDivergence, k.solidWeight != 1.0); });
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i)) ps.p[i] = s.eos.limitTension(ps.p[i] + added[i]);
 }
 
 }  // namespace wcmps

@@ -14,7 +14,17 @@
 // beside that gradient is not its adjoint, and the mismatch feeds particle noise.
 //   <lap f>_i = (2d / (lambda n0)) sum_j (f_j - f_i) W_ij            (eq. (12)),
 // both over r_e of the number density; h = r_e / 2. Wall and dummy particles count in the
-// divergence at rest (u = 0); the diffusion runs between fluid and inlet particles only.
+// divergence at rest (u = 0); the diffusion runs between fluid particles only: an inlet
+// buffer's prescribed pressure taken into it acts as a fixed pressure on the pool, which
+// the diffusion then drains or fills without moving a particle (the ogee's pool settled
+// 2-4 % denser than its pressure says, the more so the larger delta).
+// `volume_relaxation = m` (> 0) adds -(p_i - rho0 c0^2 (d / S) (n_i - n0)) / tau, tau = m r_e^2 / nu_p
+// (nu_p = delta h c0, the diffusivity), for every fluid particle with no free-surface particle
+// within r_e (d / S the divergence's scale above, so that the target is the pressure the
+// divergence term alone gives n): the pressure relaxes to the water's volume over the time the diffusion takes to
+// cross the kernel, so that what the diffusion moves cannot pile up as a denser or looser
+// arrangement at the pressure the flow wants. Where the kernel is cut by the surface n says
+// nothing about the volume, and the evolved pressure stands alone.
 // Why: eq. (20) reads a kernel cut by the free surface as stretched water, so the paper's
 // scheme must clip tension to zero and flag the surface by eq. (22). Water clipped so
 // cannot hold a pressure below the atmosphere's where a convex bed asks for it (the ogee
@@ -38,6 +48,7 @@ struct PressureEvolutionSettings {
   double diffusion = 0.1;  // delta
   bool slopeDivergence = false;  // the conservative gradient's adjoint divergence (above)
   Vec2 gravity = Vec2(0.0, -9.81);
+  double volumeRelaxation = 0.0;  // > 0: the interior's pressure relaxed to its volume (above)
 };
 
 // p of each fluid particle from pOld (the pressures at the start of the step) advanced
@@ -45,5 +56,15 @@ struct PressureEvolutionSettings {
 // applied. Other particles are left alone.
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                     const PressureEvolutionSettings& settings, double dt, const std::vector<double>& pOld);
+
+// The pressure's share of the correction's motion: evolvePressure advances p with the
+// predicted velocities u*, but the particles move with u^{t+1} = u* + du (eq. (17)), so
+// p_i += -rho0 c0^2 dt <div du>_i (du = dt * acceleration, fluid particles only; others 0).
+// Why: without it p and the particle arrangement drift apart wherever div du does not
+// vanish, i.e. at every wall, where du points off the wall and the wall's is zero: the
+// ogee's pool, at the case spacing, settled 3 % denser than its hydrostatic pressure says.
+// ax, ay: scratch.px, py (the pressure acceleration of the step); scratch.pAdded is the work array.
+void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
+                             const PressureEvolutionSettings& settings, double dt, Scratch& scratch);
 
 }  // namespace wcmps

@@ -23,7 +23,8 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
   const double asymmetry2 = asymmetry * asymmetry * k.spacing * k.spacing;
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   double maxError = 0.0;
-  withOptions([&](auto weighted, auto asymmetric) {
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto weighted, auto asymmetric) {
+    using Weight = decltype(kernel);
     double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
     for (long il = 0; il < count; ++il) {
@@ -33,7 +34,7 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
       double n = 0.0, mx = 0.0, my = 0.0;
       // init-captures for clang (sweep_options.hpp)
       list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
-        double w = kernelWeightInside(r2, inverseRe);
+        double w = Weight::inside(r2, inverseRe);
         if constexpr (weighted) w *= k.weightOf(ps.kind[j]);
         n += w;
         if constexpr (asymmetric) {
@@ -54,7 +55,7 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
       if (ki == Kind::Fluid && !surface) largest = std::max(largest, std::abs(n / n0 - 1.0));
     }
     maxError = largest;
-  }, k.solidWeight != 1.0, asymmetry > 0.0);
+  }, k.solidWeight != 1.0, asymmetry > 0.0); });
   return maxError;
 }
 
@@ -66,7 +67,8 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   const bool conservativeForm = form == PressureGradientForm::Conservative;
   const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
 
-  withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly) {
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure) {
+    using Weight = decltype(kernel);
 #pragma omp parallel for schedule(static)
     for (long il = 0; il < count; ++il) {
       const auto i = static_cast<std::size_t>(il);
@@ -76,12 +78,14 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
       // init-captures for clang (sweep_options.hpp)
       list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
-        if (ps.kind[j] == Kind::Dummy) return;
+        if constexpr (!solidPressure) {
+          if (ps.kind[j] == Kind::Dummy) return;
+        }
         double e;
         if constexpr (conservative) {
-          e = kernelSlopeOverDistance(r2, inverseRe);
+          e = Weight::slopeOverDistance(r2, inverseRe);
         } else {
-          e = kernelWeightInside(r2, inverseRe) / r2;
+          e = Weight::inside(r2, inverseRe) / r2;
         }
         if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
         if constexpr (normalOnly) {
@@ -123,7 +127,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         }
       }
     }
-  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly);
+  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly, s.dummyPressure); });
 }
 
 }  // namespace wcmps

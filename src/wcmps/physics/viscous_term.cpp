@@ -15,7 +15,8 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
   const auto count = static_cast<long>(list.count());
   double nuMax = s.molecular;
   const double scale = kDimensions / k.density.n0, inverseRe = 1.0 / k.reDensity, re2 = k.reDensity * k.reDensity;
-  withOption(k.solidWeight != 1.0, [&](auto weighted) {
+  withKernel(k.shape, [&](auto kernel) { withOption(k.solidWeight != 1.0, [&](auto weighted) {
+    using Weight = decltype(kernel);
     double largest = s.molecular;
 #pragma omp parallel for schedule(static) reduction(max : largest)
     for (long i = 0; i < count; ++i) {
@@ -27,7 +28,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
         VelocityGradient g;
         // init-captures for clang (sweep_options.hpp)
         list.forEachWithin(ps, ii, re2, [&, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
-          double f = kernelWeightInside(r2, inverseRe) / r2;
+          double f = Weight::inside(r2, inverseRe) / r2;
           if constexpr (weighted) f *= k.weightOf(ps.kind[j]);
           const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
           g.dudx += du * dx * f;
@@ -42,7 +43,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
       largest = std::max(largest, nu);
     }
     nuMax = largest;
-  });
+  }); });
   return nuMax;
 }
 
@@ -52,6 +53,8 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
   const double scale = 2.0 * kDimensions / (k.laplacian.lambda * k.laplacian.n0);
   const double re = k.reLaplacian, re2 = re * re, inverseRe = 1.0 / re, dl = k.spacing;
   const bool wallLaw = s.wallLaw.enabled();
+  withKernel(k.shape, [&](auto kernel) {
+  using Weight = decltype(kernel);
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
@@ -65,7 +68,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
       const Kind kj = ps.kind[j];
       const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
       const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
-      const double w = nuij * kernelWeightInside(r2, inverseRe);
+      const double w = nuij * Weight::inside(r2, inverseRe);
       (solid ? wx : fx) += (ps.u[j] - ui) * w;
       (solid ? wy : fy) += (ps.v[j] - vi) * w;
       if (kj == Kind::Wall && r2 < nearestR2) {
@@ -92,6 +95,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
     scratch.ax[i] = ax;
     scratch.ay[i] = ay;
   }
+  });
 }
 
 }  // namespace wcmps
