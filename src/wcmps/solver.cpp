@@ -47,6 +47,11 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       boundaries_(config),
       wallDistance_(config.walls) {
   scratch_.resize(particles_.size());
+  // Before the first step the water is taken to be in hydrostatic balance, -grad p / rho = -g.
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    particles_.apx[i] = static_cast<float>(-config_.gravity.x());
+    particles_.apy[i] = static_cast<float>(-config_.gravity.y());
+  }
   updateNeighbours();
   numberDensityAndPressure(0.0);  // so that the state at t = 0 carries n and p
   lastGood_ = particles_;
@@ -144,6 +149,8 @@ std::optional<Instability> Solver::correct() {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
     const double du = dt * scratch_.px[i], dv = dt * scratch_.py[i];
+    ps.apx[i] = static_cast<float>(scratch_.px[i]);
+    ps.apy[i] = static_cast<float>(scratch_.py[i]);
     ps.u[i] += du;  // (17): u^{t+1} = u* - dt/rho grad p
     ps.v[i] += dv;
     ps.x[i] += dt * du;  // (17): r^{t+1} = r* + dt (u^{t+1} - u*)

@@ -94,7 +94,7 @@ const std::string kGeneralized = "scheme = \"generalized\"";
 void expectNoGap(const BumpReading& r) { EXPECT_NEAR(r.firstRowGap, 0.5, 0.1) << "first row off the bump, in dl"; }
 
 // Generalized walls (scheme = "generalized"): the rows next to the curved bed carry the
-// hydrostatic pressure within 1 % (measured -0.78 % at R = 2.1 dl, -0.10 % at 5.04 dl).
+// hydrostatic pressure within 1 % (measured -0.85 % at R = 2.1 dl, -0.42 % at 5.04 dl).
 TEST(BumpTank, GeneralizedWallsSmallBump) {
   const BumpReading r = settleOverBump(2.1 * kDl, kGeneralized, "generalized");
   EXPECT_LT(std::abs(r.pressureError), 0.01);

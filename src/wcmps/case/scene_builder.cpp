@@ -70,11 +70,11 @@ void addWallParticles(Particles& ps, const WallSpec& wall, double spacing, int d
       if (taken.near(q, kMinSpacing * along)) continue;
       taken.insert(q);
       ps.add(layer == 0 ? Kind::Wall : Kind::Dummy, q);
-      if (layer == 0) {
-        const Vec2 normal = line.leftNormalAt(q) * (wall.fluidOnLeft ? 1.0 : -1.0);
-        ps.nx.back() = static_cast<float>(normal.x());
-        ps.ny.back() = static_cast<float>(normal.y());
-      }
+      // Every layer's normal: the wall law reads the wall particles', the normal-only wall
+      // force of the generalized walls every solid particle's (physics/pressure_term.hpp).
+      const Vec2 normal = line.leftNormalAt(q) * (wall.fluidOnLeft ? 1.0 : -1.0);
+      ps.nx.back() = static_cast<float>(normal.x());
+      ps.ny.back() = static_cast<float>(normal.y());
     }
   }
 }

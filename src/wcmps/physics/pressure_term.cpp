@@ -89,7 +89,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         }
         if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
         if constexpr (normalOnly) {
-          if (ps.kind[j] == Kind::Wall) {
+          if (ps.kind[j] == Kind::Wall || ps.kind[j] == Kind::Dummy) {
             // Only the part of r_ij along the wall's normal: a smooth wall exerts no
             // tangential pressure force (pressure_term.hpp).
             const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;

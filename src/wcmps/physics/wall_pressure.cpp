@@ -1,6 +1,7 @@
 #include "wcmps/physics/wall_pressure.hpp"
 
 #include "wcmps/kernel.hpp"
+#include "wcmps/sweep_options.hpp"
 
 #include <algorithm>
 
@@ -11,7 +12,7 @@ void extrapolateWallPressure(Particles& ps, const NeighbourList& list, const Ope
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double gx = gravity.x(), gy = gravity.y();
-  withKernel(k.shape, [&](auto kernel) {
+  withKernel(k.shape, [&](auto kernel) { withOption(withDummies, [&](auto generalized) {
     using Weight = decltype(kernel);
 #pragma omp parallel for schedule(static)
     for (long il = 0; il < count; ++il) {
@@ -24,13 +25,17 @@ void extrapolateWallPressure(Particles& ps, const NeighbourList& list, const Ope
         if (ps.kind[j] != Kind::Fluid) return;
         const double w = Weight::inside(r2, inverseRe);
         // (dx, dy) = r_f - r_w, so g.(r_w - r_f) = -(g . (dx, dy)).
-        weighted += (ps.p[j] - rho0 * (gx * dx + gy * dy)) * w;
+        if constexpr (generalized) {
+          weighted += (ps.p[j] + rho0 * (ps.apx[j] * dx + ps.apy[j] * dy)) * w;
+        } else {
+          weighted += (ps.p[j] - rho0 * (gx * dx + gy * dy)) * w;
+        }
         weights += w;
       });
       const double p = weights > 0.0 ? weighted / weights : 0.0;
       ps.p[i] = clampNegative ? std::max(p, 0.0) : p;
     }
-  });
+  }); });
 }
 
 }  // namespace wcmps

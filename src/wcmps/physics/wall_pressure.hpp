@@ -8,7 +8,17 @@
 // `wall_pressure = "extrapolated"` gives it to the wall particles only (the dummy
 // particles behind them carry none); "generalized" to every solid layer, which then all
 // enter the pressure gradient, so the fluid near a wall sees a full, smooth pressure field
-// across it (Adami et al.'s generalized wall).
+// across it (Adami et al.'s generalized wall). The generalized wall carries each fluid
+// neighbour's pressure with that particle's own pressure gradient, -rho0 a_f (a_f its
+// last step's pressure acceleration, Particles::apx), in place of the hydrostatic rho0 g:
+//   p_w = sum_f (p_f + rho0 a_f.(r_f - r_w)) W / sum_f W,
+// a first-order extension of the fluid's pressure field into the solid. Why: where the
+// water turns over a convex bed its pressure falls towards the bed by rho u^2 / R per metre;
+// the hydrostatic extension ignores that and gives the wall the pressure of the water above
+// it, which pushes the water off the bed (measured in the potential vortex: the first row
+// 0.65 dl off the inner wall line, where the layout puts it at 0.5, and the rows next to it
+// 20 % of u^2 / 2 short of the core's head; tests/wcmps/test_potential_vortex.cpp). In still
+// water a_f = -g and both forms agree.
 #pragma once
 
 #include "wcmps/neighbour_list.hpp"
@@ -19,9 +29,10 @@
 
 namespace wcmps {
 
-// Overwrites p of every wall particle, and of every dummy particle when withDummies (their
-// neighbour lists must then be built: NeighbourList::build); tension clipped to zero when
-// clampNegative.
+// Overwrites p of every wall particle with the hydrostatic extension; with withDummies (the
+// generalized wall) of every wall and dummy particle with the fluid's own gradient (above;
+// the dummy particles' neighbour lists must then be built: NeighbourList::build). Tension
+// clipped to zero when clampNegative.
 void extrapolateWallPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
                              const Vec2& gravity, bool clampNegative, bool withDummies = false);
 

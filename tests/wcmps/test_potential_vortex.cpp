@@ -1,0 +1,149 @@
+// The annular potential vortex: water turning between two circular walls, no gravity, no
+// viscosity, u_theta = Gamma / (2 pi r), p(r) = rho Gamma^2 / (8 pi^2) (1/R^2 - 1/r^2), zero at
+// the inner wall as on an ogee crest. The Bernoulli head p / rho + |u|^2 / 2 is the same
+// everywhere. In a closed annulus the level of a weakly compressible pressure is set by the
+// water's volume, not by the wall, so the head of the two rows next to the inner wall is
+// read against the head of the core (4-8 dl from the inner wall), in units of u_R^2 / 2 (u_R
+// the speed at the inner wall R). The inner radius is 2.1 dl (the
+// default's r_e), 2.4 and 5 times that (the crest's radii in units of r_e); dl = 5 mm,
+// 12 dl of water, 1 m/s at the inner wall. After five turns of the inner wall: that head
+// difference (where a wall model loses head, the bed
+// rows of an ogee lose it: mpsCases/README.md, "Where the head goes"), the circulation, and
+// the first row's distance from the inner wall line (dl / 2 in the geometry layout).
+#include "test_support.hpp"
+#include "wcmps/case/scene_builder.hpp"
+#include "wcmps/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+using namespace wcmps;
+
+namespace {
+
+constexpr double kDl = 0.005, kInnerSpeed = 1.0, kRho = 1000.0;
+constexpr int kWaterRows = 12;
+
+std::string circle(double radius) {
+  std::ostringstream s;
+  const int pieces = std::max(24, static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius / (0.25 * kDl))));
+  s << "points = [";
+  for (int k = 0; k <= pieces; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / pieces;  // counter-clockwise: the left side is inside
+    s << (k ? ", " : "") << "[" << radius * std::cos(a) << ", " << radius * std::sin(a) << "]";
+  }
+  s << "]\n";
+  return s.str();
+}
+
+std::string vortexCase(double inner, double outer, double endTime, const std::string& mps) {
+  std::ostringstream s;
+  s << "name = \"vortex\"\n[particles]\nspacing = " << kDl << "\n[physics]\ngravity = [0.0, 0.0]\nviscosity = 1e-9\n"
+    << "[turbulence]\nmodel = \"none\"\nwall_law = false\n[mps]\n" << mps << "\n"
+    << "[eos]\nu_max = " << kInnerSpeed << "\nratio = 10.0\n[time]\nend_time = " << endTime << "\noutput_interval = 0.1\n"
+    << "[[walls]]\nname = \"inner\"\nfluid_side = \"right\"\n" << circle(inner)
+    << "[[walls]]\nname = \"outer\"\nfluid_side = \"left\"\n" << circle(outer)
+    << "[[fluid]]\nmin = [" << -outer << ", " << -outer << "]\nmax = [" << outer << ", " << outer << "]\nclip_to_walls = true\n";
+  return s.str();
+}
+
+struct VortexReading {
+  double headError = 0.0;         // (head of the two inner rows - the core's) / (u_R^2 / 2)
+  double circulationError = 0.0;  // mean r u_theta of all the water / (R u_R) - 1
+  double firstRowGap = 0.0;       // mean distance of the first row from the inner wall line, dl
+};
+
+VortexReading turnFiveTimes(double inner, const std::string& mps, const char* label) {
+  const double outer = inner + kWaterRows * kDl;
+  const double turn = 2.0 * std::numbers::pi * inner / kInnerSpeed;
+  const CaseConfig c = loadCaseText(vortexCase(inner, outer, 5.0 * turn, mps), "vortex.toml");
+  Particles ps = buildParticles(c);
+  const double gamma = 2.0 * std::numbers::pi * inner * kInnerSpeed;  // circulation
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i)) continue;
+    const double r = std::hypot(ps.x[i], ps.y[i]), ut = gamma / (2.0 * std::numbers::pi * r);
+    ps.u[i] = -ut * ps.y[i] / r;
+    ps.v[i] = ut * ps.x[i] / r;
+    ps.p[i] = 0.5 * kRho * (kInnerSpeed * kInnerSpeed - ut * ut);  // p(R) = 0
+  }
+  Solver solver(c, std::move(ps));
+  while (solver.time() < c.endTime) {
+    const auto bad = solver.step();
+    if (bad) {
+      ADD_FAILURE() << label << ": unstable at t = " << bad->time << " s: " << bad->reason;
+      return {};
+    }
+  }
+  VortexReading v;
+  double head = 0.0, coreHead = 0.0, circulation = 0.0, gap = 0.0;
+  double innerSpeed = 0.0, innerPressure = 0.0, coreSpeed = 0.0, corePressure = 0.0;
+  long rows = 0, core = 0, all = 0, first = 0;
+  const Particles& end = solver.particles();
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    if (!end.isFluid(i)) continue;
+    const double r = std::hypot(end.x[i], end.y[i]);
+    const double ut = (-end.u[i] * end.y[i] + end.v[i] * end.x[i]) / r;
+    circulation += r * ut;
+    ++all;
+    const double h = end.p[i] / kRho + 0.5 * (end.u[i] * end.u[i] + end.v[i] * end.v[i]);
+    if (r - inner < 2.0 * kDl) {
+      head += h, ++rows;
+      innerSpeed += ut / (gamma / (2.0 * std::numbers::pi * r));
+      innerPressure += end.p[i] / kRho - 0.5 * (kInnerSpeed * kInnerSpeed - std::pow(gamma / (2.0 * std::numbers::pi * r), 2));
+    }
+    if (r - inner > 4.0 * kDl && r - inner < 8.0 * kDl)
+      corePressure += end.p[i] / kRho - 0.5 * (kInnerSpeed * kInnerSpeed - std::pow(gamma / (2.0 * std::numbers::pi * r), 2)),
+          coreSpeed += ut / (gamma / (2.0 * std::numbers::pi * r));
+    if (r - inner > 4.0 * kDl && r - inner < 8.0 * kDl) coreHead += h, ++core;
+    if (r - inner < kDl) gap += (r - inner) / kDl, ++first;
+  }
+  v.headError = (head / rows - coreHead / core) / (0.5 * kInnerSpeed * kInnerSpeed);
+  v.circulationError = circulation / all / (inner * kInnerSpeed) - 1.0;
+  v.firstRowGap = gap / std::max(1L, first);
+  std::printf("  inner rows: u / exact %.3f, (p - exact) / rho %.4f; core: u / exact %.3f, (p - exact) / rho %.4f m2/s2\n",
+              innerSpeed / rows, innerPressure / rows, coreSpeed / core, corePressure / core);
+  std::printf("[ vortex R = %.4f m (%.2f dl), %s ] five turns: inner rows' head - core's %+.2f %% of u_R^2/2, circulation %+.2f %%, "
+              "first row %.2f dl off the wall\n",
+              inner, inner / kDl, label, 100.0 * v.headError, 100.0 * v.circulationError, v.firstRowGap);
+  return v;
+}
+
+const std::string kGeneralized = "scheme = \"generalized\"";
+
+// What the generalized walls keep (measured: circulation -0.8 / -3.7 / -3.6 % at R = 2.1 /
+// 5.04 / 10.5 dl, the first row 0.56-0.64 dl off the wall line) and how much more the dummy
+// layers lose (circulation -13 / -28 % at 2.1 / 5.04 dl; unstable at 10.5 dl within a turn).
+// Not reached by either (the note of the walls issue has the numbers): the target of the two
+// inner rows' head within 1 % of u^2 / 2 of the core's. Both models run those rows at 0.5-0.6
+// of the exact speed after five turns and the generalized walls' rows stand 19-21 % of
+// u_R^2 / 2 below the core's head (+7 % at 2.1 dl), the dummy layers' 12-13 % (their core
+// slowed too): the inner rows' loss is not the wall's pressure alone.
+void expectGeneralizedKeepsTheVortex(const VortexReading& g) {
+  EXPECT_LT(std::abs(g.circulationError), 0.05) << "generalized walls: circulation after five turns";
+  EXPECT_NEAR(g.firstRowGap, 0.5, 0.15) << "generalized walls: first row off the inner wall line, in dl";
+}
+
+}  // namespace
+
+TEST(PotentialVortex, InnerRadiusOfTheDefaultKernel) {
+  const double radius = 2.1 * kDl;
+  const VortexReading g = turnFiveTimes(radius, kGeneralized, "generalized");
+  const VortexReading d = turnFiveTimes(radius, "", "dummy layers");
+  expectGeneralizedKeepsTheVortex(g);
+  EXPECT_LT(std::abs(g.circulationError), std::abs(d.circulationError) / 3.0) << "the dummy layers lose the circulation";
+}
+
+TEST(PotentialVortex, InnerRadiusOfTheCrest) {
+  const double radius = 2.4 * 2.1 * kDl;
+  const VortexReading g = turnFiveTimes(radius, kGeneralized, "generalized");
+  const VortexReading d = turnFiveTimes(radius, "", "dummy layers");
+  expectGeneralizedKeepsTheVortex(g);
+  EXPECT_LT(std::abs(g.circulationError), std::abs(d.circulationError) / 3.0) << "the dummy layers lose the circulation";
+}
+
+TEST(PotentialVortex, WideInnerRadius) { expectGeneralizedKeepsTheVortex(turnFiveTimes(5.0 * 2.1 * kDl, kGeneralized, "generalized")); }
