@@ -14,11 +14,10 @@
 //   p_w = sum_f (p_f + rho0 a_f.(r_f - r_w)) W / sum_f W,
 // a first-order extension of the fluid's pressure field into the solid. Why: where the
 // water turns over a convex bed its pressure falls towards the bed by rho u^2 / R per metre;
-// the hydrostatic extension ignores that and gives the wall the pressure of the water above
-// it, which pushes the water off the bed (measured in the potential vortex: the first row
-// 0.65 dl off the inner wall line, where the layout puts it at 0.5, and the rows next to it
-// 20 % of u^2 / 2 short of the core's head; tests/wcmps/test_potential_vortex.cpp). In still
-// water a_f = -g and both forms agree.
+// the hydrostatic extension ignores that and gives the wall more pressure than the water
+// next to it has, which pushes the bed rows off the crest and slows them (the ogee crest's
+// bottom row and its C, mpsCases/README.md "Generalized walls"). In still water a_f = -g and
+// both forms agree.
 #pragma once
 
 #include "wcmps/neighbour_list.hpp"
