@@ -5,6 +5,7 @@
 // with the MPS divergence beside that gradient it does not.
 #include "wcmps/physics/pressure_evolution.hpp"
 #include "wcmps/physics/pressure_term.hpp"
+#include "wcmps/operators.hpp"
 
 #include "particle_block.hpp"
 
@@ -21,6 +22,11 @@ namespace {
 bool interior(const Particles& ps, std::size_t i, int n, int m) {
   const double x = ps.x[i] / kDl, y = ps.y[i] / kDl;
   return ps.isFluid(i) && x >= 3 && x <= n - 4 && y >= 3 && y <= m - 4;
+}
+
+// The number density evolvePressure reads (the solver's number density sweep leaves it).
+void fillNumberDensity(test::Scene& s) {
+  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.n[i] = numberDensity(s.ps, s.grid, i, s.k.reDensity);
 }
 
 // rho0 = 1000 kg/m^3, c0 = 20 m/s, tension kept, delta = 0.1.
@@ -40,6 +46,7 @@ TEST(PressureEvolution, UniformCompressionRaisesThePressureByRhoC2DivUDt) {
     const std::vector<double> pOld(s.ps.size(), 0.0);
     PressureEvolutionSettings set = settings();
     set.slopeDivergence = slope;
+    fillNumberDensity(s);
     evolvePressure(s.ps, s.list, s.k, set, dt, pOld);
     int checked = 0;
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
@@ -61,6 +68,7 @@ double energyDrift(bool slopeDivergence, int steps, double courant) {
   PressureEvolutionSettings set = settings();
   set.eos.c0 = 10.0;
   set.diffusion = 0.0;
+  set.sprayFraction = 0.0;  // the divergence alone: the block's corners are not spray
   set.slopeDivergence = slopeDivergence;
   const double rho0 = set.eos.rho0, c0 = set.eos.c0, dt = courant * kDl / c0;
   std::mt19937 rng(3);
@@ -71,6 +79,7 @@ double energyDrift(bool slopeDivergence, int steps, double courant) {
     s.grid.update(s.ps);
     s.list.build(s.ps, s.grid, cell, 64);
     s.scratch.resize(s.ps.size());
+    fillNumberDensity(s);
   };
   auto kick = [&] {
     pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = PressureGradientForm::Conservative}, s.scratch);
@@ -116,10 +125,38 @@ TEST(PressureEvolution, StillWaterKeepsItsHydrostaticPressure) {
   const double surface = 12 * kDl;
   std::vector<double> pOld(s.ps.size());
   for (std::size_t i = 0; i < s.ps.size(); ++i) pOld[i] = 1000.0 * 9.81 * (surface - s.ps.y[i]);
-  evolvePressure(s.ps, s.list, s.k, settings(), 1e-3, pOld);
+  fillNumberDensity(s);
+  PressureEvolutionSettings set = settings();
+  set.sprayFraction = 0.0;  // the diffusion alone: the block's top corners are not spray
+  evolvePressure(s.ps, s.list, s.k, set, 1e-3, pOld);
   for (std::size_t i = 0; i < s.ps.size(); ++i) {
     if (s.ps.isFluid(i)) {
       EXPECT_NEAR(s.ps.p[i], pOld[i], 1e-9 * pOld[i]) << "particle " << i;
     }
   }
+}
+
+// Spray has the atmosphere's pressure: a particle alone, a few spacings off a block, carrying
+// 5 kPa, gets 0; the block's interior keeps what its divergence gives it.
+TEST(PressureEvolution, SprayHasTheAtmospheresPressure) {
+  test::Scene s = test::makeScene(10, 10, 0.0, false);
+  s.ps.add(Kind::Fluid, Vec2(16 * kDl, 5 * kDl));  // 7 spacings off the block's right edge
+  const std::size_t lone = s.ps.size() - 1;
+  s.grid.update(s.ps);
+  s.list.build(s.ps, s.grid, s.k.reLaplacian + kDl, 64);
+  s.scratch.resize(s.ps.size());
+  fillNumberDensity(s);
+  std::vector<double> pOld(s.ps.size(), 5000.0);
+  evolvePressure(s.ps, s.list, s.k, settings(), 1e-4, pOld);
+  int interiorKept = 0;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    if (s.ps.id[i] == lone) {
+      EXPECT_EQ(s.ps.p[i], 0.0) << "the lone particle";
+    }
+    if (interior(s.ps, i, 10, 10)) {
+      EXPECT_NEAR(s.ps.p[i], 5000.0, 1e-9);  // at rest, uniform pressure: nothing changes it
+      ++interiorKept;
+    }
+  }
+  EXPECT_GT(interiorKept, 10);
 }

@@ -16,6 +16,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   const double compressibility = rho0 * c0 * c0;
   const double diffusivity = s.diffusion * 0.5 * re * c0;
   const double gx = s.gravity.x(), gy = s.gravity.y();
+  const double sprayDensity = s.sprayFraction * n0;
   const bool relax = s.volumeRelaxation > 0.0;
   // The pressure the divergence term alone would give a particle whose n moved from n0 to n:
   // its rate is -rho0 c0^2 (scale) sum e_ij u_ij.r_ij = rho0 c0^2 (scale) dn/dt.
@@ -56,7 +57,8 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       });
       double rate = -compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian;
       if (relax && !nearSurface) rate += (volumePressure * (ps.n[i] - n0) - pi) * inverseRelaxation;
-      ps.p[i] = s.eos.limitTension(pi + dt * rate);
+      // Spray (settings.sprayFraction, pressure_evolution.hpp): the atmosphere's pressure.
+      ps.p[i] = ps.n[i] < sprayDensity ? 0.0 : s.eos.limitTension(pi + dt * rate);
     }
   }, s.slopeDivergence, k.solidWeight != 1.0); });
 }

@@ -24,7 +24,11 @@
 // divergence term alone gives n): the pressure relaxes to the water's volume over the time the diffusion takes to
 // cross the kernel, so that what the diffusion moves cannot pile up as a denser or looser
 // arrangement at the pressure the flow wants. Where the kernel is cut by the surface n says
-// nothing about the volume, and the evolved pressure stands alone.
+// nothing about the volume, and the evolved pressure stands alone. A particle with less than
+// half its kernel filled (n < n0 / 2: spray, or the edge of a convex surface; a flat surface's
+// particles have a little more) has the atmosphere's pressure, 0, the free surface's own
+// condition: on the 60 degree ogee, spray particles off the toe carried up to 24 kPa and
+// -0.85 kPa and threw the next particle they met out of the domain.
 // Why: eq. (20) reads a kernel cut by the free surface as stretched water, so the paper's
 // scheme must clip tension to zero and flag the surface by eq. (22). Water clipped so
 // cannot hold a pressure below the atmosphere's where a convex bed asks for it (the ogee
@@ -49,11 +53,13 @@ struct PressureEvolutionSettings {
   bool slopeDivergence = false;  // the conservative gradient's adjoint divergence (above)
   Vec2 gravity = Vec2(0.0, -9.81);
   double volumeRelaxation = 0.0;  // > 0: the interior's pressure relaxed to its volume (above)
+  double sprayFraction = 0.5;     // p = 0 where n < sprayFraction n0 (above); 0: never
 };
 
 // p of each fluid particle from pOld (the pressures at the start of the step) advanced
 // over dt with the velocities and positions now held, then the EOS's tension rule
-// applied. Other particles are left alone.
+// applied; reads n and the surface flags the number density sweep left at these positions.
+// Other particles are left alone.
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                     const PressureEvolutionSettings& settings, double dt, const std::vector<double>& pOld);
 
