@@ -6,6 +6,18 @@
 
 namespace wcmps {
 
+namespace {
+// The divergence's pair weight: the conservative gradient's adjoint -W'/r, or the MPS W / r^2.
+template <class Weight, class Slope>
+double divergenceWeight(Slope, double r2, double inverseRe) noexcept {
+  if constexpr (Slope::value) {
+    return Weight::slopeOverDistance(r2, inverseRe);
+  } else {
+    return Weight::inside(r2, inverseRe) / r2;
+  }
+}
+}  // namespace
+
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                     const PressureEvolutionSettings& s, double dt, const std::vector<double>& pOld) {
   const auto count = static_cast<long>(list.count());
@@ -37,12 +49,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         const Kind kj = ps.kind[j];
         if (kj == Kind::Storage) return;
         double w = Weight::inside(r2, inverseRe);
-        double e;  // the divergence's pair weight
-        if constexpr (slope) {
-          e = Weight::slopeOverDistance(r2, inverseRe);
-        } else {
-          e = w / r2;
-        }
+        double e = divergenceWeight<Weight>(slope, r2, inverseRe);
         const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
         if constexpr (weighted) {
           w *= k.weightOf(kj);
@@ -86,12 +93,7 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
       list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
         const Kind kj = ps.kind[j];
         if (kj == Kind::Storage) return;
-        double e;
-        if constexpr (slope) {
-          e = Weight::slopeOverDistance(r2, inverseRe);
-        } else {
-          e = Weight::inside(r2, inverseRe) / r2;
-        }
+        double e = divergenceWeight<Weight>(slope, r2, inverseRe);
         if constexpr (weighted) e *= k.weightOf(kj);
         const bool moved = kj == Kind::Fluid;
         const double du = moved ? ax[j] - axi : -axi, dv = moved ? ay[j] - ayi : -ayi;
