@@ -64,7 +64,8 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
     double wx = 0.0, wy = 0.0;  // wall and dummy neighbours (no slip)
     std::size_t nearestWall = ps.size();
     double nearestR2 = 2.25 * dl * dl;  // (1.5 dl)^2
-    list.forEachWithin(ps, i, re2, [&](std::size_t j, double, double, double r2) {
+    // init-captures for clang (sweep_options.hpp)
+    list.forEachWithin(ps, i, re2, [&, inverseRe = inverseRe](std::size_t j, double, double, double r2) {
       const Kind kj = ps.kind[j];
       const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
       const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
