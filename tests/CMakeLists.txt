@@ -22,6 +22,7 @@ function(wcmps_test_area name dir lib)
 endfunction()
 
 wcmps_test_area(wcmps_tests wcmps wcmps)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/serial_tests.cmake)
 wcmps_test_area(geometry_tests geometry wcmps_geometry)
 if(WCMPS_BUILD_COMPARE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
   add_subdirectory(compare)

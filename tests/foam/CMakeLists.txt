@@ -11,9 +11,14 @@ add_test(NAME foam_blockMeshDicts_current
   COMMAND bash ${FOAM_TEST} dicts ${FOAM_CASES} $<TARGET_FILE:wcmps_app>)
 
 foreach(case damBreak ogee45_H100 ogee45_H133 ogee45_Hd ogee60_H075 ogee60_H100 ogee60_H150 ogee60_Hd
-             curvedBed_q1115 curvedBed_q0375 ogee60_H075_lean ogee60_H100_lean ogee60_Hd_lean
-             ogee45_H050 ogee45_H075 ogee45_H150 ogee60_H050 ogee60_H133)
+             curvedBed_q1115 curvedBed_q0375 ogee60_H075_lean ogee60_H100_lean ogee60_Hd_lean)
   add_test(NAME foam_mesh_${case} COMMAND bash ${FOAM_TEST} mesh ${FOAM_CASES} ${case})
+  set_tests_properties(foam_mesh_${case} PROPERTIES TIMEOUT 600)
+endforeach()
+# The rating curve's further heads: the same crests and generator as the scenes above, at the
+# levels a rating study runs (scripts/rating: medium) and the coarse one.
+foreach(case ogee45_H050 ogee45_H075 ogee45_H150 ogee60_H050 ogee60_H133)
+  add_test(NAME foam_mesh_${case} COMMAND bash ${FOAM_TEST} mesh ${FOAM_CASES} ${case} "coarse medium")
   set_tests_properties(foam_mesh_${case} PROPERTIES TIMEOUT 600)
 endforeach()
 

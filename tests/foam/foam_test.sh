@@ -4,8 +4,10 @@
 #
 #   foam_test.sh dicts FOAMCASES WCMPS      committed blockMeshDicts == 'wcmps geometry' now;
 #                                           case parameters == mpsCases/*.toml
-#   foam_test.sh mesh  FOAMCASES CASE       every mesh level (and mesh type) builds and
-#                                           passes checkMesh; cartesian meshes axis-aligned
+#   foam_test.sh mesh  FOAMCASES CASE [LEVELS]
+#                                           every mesh level (default: coarse medium fine; each
+#                                           mesh type) builds and passes checkMesh; cartesian
+#                                           meshes axis-aligned
 #   foam_test.sh run   FOAMCASES CASE T     coarse run to T s: 'End', continuity, water balance;
 #                                           body-fitted when the rebuilt solvers are there
 #   foam_test.sh canary FOAMCASES SOLVERS   the reconstruct canary passes with the rebuilt
@@ -44,13 +46,13 @@ dicts)
     ;;
 mesh)
     needFoam
-    c=$1
+    c=$1; levels=${2:-coarse medium fine}
     tmp=$(copyCase "$c"); trap 'rm -rf "$tmp"' EXIT
     cd "$tmp/$c" || exit 1
     types="cartesian bodyFitted"
     grep -q '^caseCurvedBed=no' Allrun && types=cartesian
     status=0
-    for level in coarse medium fine; do
+    for level in $levels; do
         for type in $types; do
             ./Allclean
             if ! ./Allrun -mesh $level -meshType $type -meshOnly > log.Allrun 2>&1; then
