@@ -21,7 +21,7 @@ set(STUDY_ENV
   "STUDY_NICE=0"
   "PYTHONDONTWRITEBYTECODE=1")
 
-foreach(t units runner vof study accuracy executors lean crest_rows rating)
+foreach(t units runner vof study accuracy executors lean crest_rows rating validation)
   add_test(NAME study_${t}
     COMMAND ${WCMPS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_unittest.py test_${t}.py)
   set_tests_properties(study_${t} PROPERTIES ENVIRONMENT "${STUDY_ENV}" LABELS study
