@@ -82,11 +82,23 @@ std::optional<Instability> Solver::step() {
 void Solver::updateNeighbours() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Neighbours)]);
   grid_.update(particles_);
-  // Radius: the cell size, r_e + dl, so that the lists still hold every pair at the
-  // predicted positions (see neighbour_list.hpp).
+  // The cells are r_e + dl wide, what the step's largest allowed move needs; the lists
+  // only take the margin this step's motion can use (pairMargin), so the sweeps scan
+  // fewer pairs that lie beyond r_e. The first build sizes the buffers for the cell's
+  // radius, so later builds never allocate.
+  listRadius_ = std::max(config_.reLaplacianMetres(), config_.reDensityMetres() + pairMargin());
   const double ratio = grid_.cellSize() / config_.spacing;
-  neighbours_.build(particles_, grid_, grid_.cellSize(), static_cast<std::size_t>(std::numbers::pi * ratio * ratio) + 1,
+  neighbours_.build(particles_, grid_, listRadius_, static_cast<std::size_t>(std::numbers::pi * ratio * ratio) + 1,
                     config_.wallPressure == WallPressure::Generalized);
+}
+
+double Solver::pairMargin() const {
+  // Each particle moves dt (|u*| + |du|) in a step; bound it by the last step's largest
+  // speed and acceleration (gravity at least), doubled for the change within the step,
+  // and by dl/2, the most correct() lets it move.
+  const double a = std::max(flow_.acceleration, config_.gravity.norm());
+  const double move = 2.0 * dt_.dt * (flow_.speed + dt_.dt * a);
+  return 2.0 * std::min(move, 0.5 * config_.spacing);
 }
 
 void Solver::predict() {
@@ -142,13 +154,14 @@ std::optional<Instability> Solver::correct() {
   const double maxStep = 0.5 * config_.spacing;
   const Box box = config_.domain;
   Particles& ps = particles_;
-  double accelerationMax = 0.0, speedMax = 0.0;
+  double accelerationMax = 0.0, speedMax = 0.0, moveMax = 0.0;
   long firstBad = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) reduction(max : accelerationMax, speedMax) reduction(min : firstBad)
+#pragma omp parallel for schedule(static) reduction(max : accelerationMax, speedMax, moveMax) reduction(min : firstBad)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
     const double du = dt * scratch_.px[i], dv = dt * scratch_.py[i];
+    moveMax = std::max(moveMax, dt * (std::hypot(ps.u[i], ps.v[i]) + std::hypot(du, dv)));  // |u*| + |du|
     ps.apx[i] = static_cast<float>(scratch_.px[i]);
     ps.apy[i] = static_cast<float>(scratch_.py[i]);
     ps.u[i] += du;  // (17): u^{t+1} = u* - dt/rho grad p
@@ -165,6 +178,10 @@ std::optional<Instability> Solver::correct() {
   }
   flow_.acceleration = accelerationMax;
   flow_.speed = speedMax;
+  // Two particles closed or opened by more than the lists' margin: a pair within r_e may
+  // be missing from this step's sums (counted; the tests require none).
+  // (The Laplacian's wider radius is only swept before the particles move.)
+  if (2.0 * moveMax > listRadius_ - config_.reDensityMetres()) ++listMarginMisses_;
   if (config_.densityModel == DensityModel::Continuity)
     addCorrectionDivergence(ps, neighbours_, constants_, pressureEvolutionSettings(config_), dt, scratch_);
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;

@@ -63,6 +63,11 @@ class Solver {
   [[nodiscard]] double lastGoodTime() const noexcept { return lastGoodTime_; }
   [[nodiscard]] const NeighbourGrid& grid() const noexcept { return grid_; }
   [[nodiscard]] const NeighbourList& neighbourList() const noexcept { return neighbours_; }
+  // The lists' radius this step (r_e and the margin of the step's motion), and the steps
+  // whose motion outran that margin (none expected: pairMargin's bound is twice the last
+  // step's).
+  [[nodiscard]] double listRadius() const noexcept { return listRadius_; }
+  [[nodiscard]] long listMarginMisses() const noexcept { return listMarginMisses_; }
   [[nodiscard]] const OperatorConstants& constants() const noexcept { return constants_; }
   [[nodiscard]] double maxDensityError() const noexcept { return maxDensityError_; }
   [[nodiscard]] double runMaxDensityError() const noexcept { return runMaxDensityError_; }
@@ -87,6 +92,7 @@ class Solver {
   void shift();  // particle shifting, after the correction (particle_shifting.hpp)
   void applyBoundaries();          // inflow buffer, outflow, recycling (method §4)
   void chooseTimeStep();           // (21) and the viscous / acceleration bounds
+  [[nodiscard]] double pairMargin() const;  // how much two particles can close in this step
 
   const CaseConfig& config_;
   Particles particles_;
@@ -103,6 +109,8 @@ class Solver {
   double time_ = 0.0;
   long steps_ = 0;
   FlowMaxima flow_;  // the time step's inputs, from the last step
+  double listRadius_ = 0.0;
+  long listMarginMisses_ = 0;
   double maxDensityError_ = 0.0;
   double runMaxDensityError_ = 0.0;
   std::array<double, static_cast<std::size_t>(Phase::Count)> phaseSeconds_{};
