@@ -17,8 +17,7 @@
 
 namespace wcmps {
 
-// 2: the flow's largest speed joined the step state; 3: the particles' pressure acceleration
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the flow's largest speed joined the step state
 
 struct Checkpoint {
   std::uint64_t caseHash = 0;
