@@ -1,14 +1,12 @@
 // The constants every particle sweep of a time step uses: the radii, n0 and lambda of
 // the operators (method §2, eq. (12)) on the initial lattice, and the weight of a solid
-// particle; operatorConstants() makes them from a case.
+// particle; operatorConstants() (case/case.hpp) makes them from a case.
 #pragma once
 
 #include "wcmps/lattice_constants.hpp"
 #include "wcmps/particles.hpp"
 
 namespace wcmps {
-
-struct CaseConfig;
 
 struct OperatorConstants {
   double spacing = 0.0;
@@ -22,8 +20,5 @@ struct OperatorConstants {
     return kind == Kind::Wall || kind == Kind::Dummy ? solidWeight : 1.0;
   }
 };
-
-// The operator constants of a case (n0, lambda on the initial lattice, eq. 12).
-[[nodiscard]] OperatorConstants operatorConstants(const CaseConfig& config);
 
 }  // namespace wcmps

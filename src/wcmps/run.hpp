@@ -5,6 +5,7 @@
 
 #include "wcmps/case/case.hpp"
 #include "wcmps/exit_code.hpp"
+#include "wcmps/io/run_result.hpp"
 #include "wcmps/solver.hpp"
 
 #include <filesystem>
@@ -19,19 +20,6 @@ struct RunOptions {
   bool progress = false;         // a progress line on stderr
   std::filesystem::path restartFrom;  // continue from the newest checkpoint here
   std::optional<double> checkpointInterval;  // overrides time.checkpoint_interval
-};
-
-enum class RunStatus { Ok, Unstable, StorageExhausted, Interrupted };
-
-struct RunResult {
-  RunStatus status = RunStatus::Ok;
-  std::filesystem::path outDir;
-  long steps = 0;
-  double endTime = 0.0;
-  double wallSeconds = 0.0;
-  double particleStepsPerSecond = 0.0;
-  std::optional<Instability> instability;
-  std::string failure;  // StorageExhausted: the message
 };
 
 [[nodiscard]] ExitCode exitCode(RunStatus s) noexcept;

@@ -6,7 +6,7 @@
 // has thousands; the plain scan was 44 % of a spillway run's time).
 #pragma once
 
-#include "wcmps/case/case.hpp"
+#include "wcmps/wall_spec.hpp"
 
 #include <memory>
 #include <vector>

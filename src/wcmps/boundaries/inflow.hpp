@@ -23,8 +23,8 @@
 //    up later.
 #pragma once
 
+#include "wcmps/boundaries/open_boundary_spec.hpp"
 #include "wcmps/boundaries/storage_pool.hpp"
-#include "wcmps/case/case.hpp"
 
 #include <memory>
 #include <vector>

@@ -5,9 +5,11 @@
 
 namespace wcmps {
 
-OpenBoundaries::OpenBoundaries(const CaseConfig& c) : spacing_(c.spacing), storageParticles_(c.storageParticles) {
-  if (c.inlet.type != InletType::None) inflow_ = Inflow::make(c.inlet, c.spacing, c.density, std::abs(c.gravity.y()));
-  if (c.outlet.type != OutletType::None) outflow_.emplace(c.outlet, c.spacing);
+OpenBoundaries::OpenBoundaries(const InletSpec& inlet, const OutletSpec& outlet, double spacing, double density,
+                               double gravity, long storageParticles)
+    : spacing_(spacing), storageParticles_(storageParticles) {
+  if (inlet.type != InletType::None) inflow_ = Inflow::make(inlet, spacing, density, gravity);
+  if (outlet.type != OutletType::None) outflow_.emplace(outlet, spacing);
   history_.push_back({0.0, 0, 0});
 }
 

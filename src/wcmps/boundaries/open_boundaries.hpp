@@ -13,6 +13,8 @@
 
 namespace wcmps {
 
+struct CaseConfig;
+
 class OpenBoundaries {
   struct Sample {
     double time;
@@ -30,6 +32,10 @@ class OpenBoundaries {
   [[nodiscard]] State state() const;
   void restore(const State& s);
 
+  OpenBoundaries(const InletSpec& inlet, const OutletSpec& outlet, double spacing, double density, double gravity,
+                 long storageParticles);
+  // A case's inlet, outlet and storage; defined in case/case.cpp so that this folder
+  // stays below case/.
   explicit OpenBoundaries(const CaseConfig& config);
 
   [[nodiscard]] bool active() const noexcept { return inflow_ != nullptr || outflow_.has_value(); }

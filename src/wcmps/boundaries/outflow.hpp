@@ -7,8 +7,9 @@
 //    storage, which holds the outlet depth at the prescribed value.
 #pragma once
 
+#include "wcmps/boundaries/open_boundary_spec.hpp"
 #include "wcmps/boundaries/storage_pool.hpp"
-#include "wcmps/case/case.hpp"
+#include "wcmps/wall_spec.hpp"
 
 namespace wcmps {
 

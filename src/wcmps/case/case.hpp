@@ -6,13 +6,16 @@
 // time step); CaseConfig is the whole case.
 #pragma once
 
+#include "wcmps/boundaries/open_boundary_spec.hpp"
 #include "wcmps/geometry/bed_curve.hpp"
 #include "wcmps/kernel.hpp"
 #include "wcmps/neighbour_grid.hpp"
+#include "wcmps/operator_constants.hpp"
 #include "wcmps/physics/eos.hpp"
 #include "wcmps/physics/pressure_settings.hpp"
 #include "wcmps/physics/wall_law.hpp"
 #include "wcmps/time_step.hpp"
+#include "wcmps/wall_spec.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -63,12 +66,6 @@ enum class DensityModel { Summation, Continuity };
 //    weight over 3.5 dl for every sum (mpsCases/README.md, the [mps] table).
 enum class Scheme { Default, Paper, Generalized };
 
-struct WallSpec {
-  std::string name;
-  std::vector<Vec2> points;
-  bool fluidOnLeft = true;  // side of the direction of travel that holds the fluid
-};
-
 struct FluidBlock {
   Vec2 min{0.0, 0.0};
   Vec2 max{0.0, 0.0};
@@ -80,39 +77,6 @@ struct FluidBlock {
 struct Probe {
   std::string name;
   Vec2 position{0.0, 0.0};
-};
-
-// Open boundaries, method §4 (particle recycling). x runs downstream.
-enum class InletType { None, Buffer, Fixed };
-enum class InletMode { DepthVelocity, Discharge };
-enum class InletProfile { Uniform, Power };
-enum class OutletType { None, Free, Depth };
-
-struct InletSpec {
-  InletType type = InletType::None;
-  InletMode mode = InletMode::DepthVelocity;
-  InletProfile profile = InletProfile::Uniform;
-  double x = 0.0;         // inner edge: particles downstream of it are fluid
-  double bed = 0.0;       // y of the bed at the inlet; rows at bed + (k - rowShift) dl
-  double rowShift = 0.0;  // CaseConfig::cellShift(): rows and columns on cell centres
-  double depth = 0.0;     // m (initial depth in discharge mode)
-  double velocity = 0.0;  // m/s, depth-and-velocity mode (mean over the depth)
-  double discharge = 0.0; // m^2/s, discharge mode
-  double powerExponent = 7.0;  // u ~ (y/h)^(1/m) for the power profile
-  int layers = 0;              // buffer length / fixed inlet thickness in spacings
-  double depthGaugeOffset = 0.0;  // discharge mode: depth measured this far downstream (m)
-  double depthRelaxation = 0.1;   // s, discharge mode: time constant of the depth update
-  double minGap = 0.95;           // fixed: free room (spacings) a new particle needs
-  double rampTime = 0.0;          // s: the inflow velocity rises linearly from 0 over it
-};
-
-struct OutletSpec {
-  OutletType type = OutletType::None;
-  double x = 0.0;       // outlet plane (free) or outlet wall (depth)
-  double sinkY = -INFINITY;  // free: particles below this also leave (a falling nappe)
-  double bed = 0.0;     // depth: y of the bed at the outlet
-  double depth = 0.0;   // depth: the prescribed outlet depth
-  double rowShift = 0.0;  // CaseConfig::cellShift(): rows on bed + (k - rowShift) dl
 };
 
 // A free-surface elevation gauge: the top of the fluid at station x, in probes.csv
@@ -210,5 +174,8 @@ struct CaseConfig {
     return uMax ? *uMax : eos.c0 / soundSpeedRatio.value_or(kDefaultSoundSpeedRatio);
   }
 };
+
+// The operator constants of a case (n0, lambda on the initial lattice, eq. 12).
+[[nodiscard]] OperatorConstants operatorConstants(const CaseConfig& config);
 
 }  // namespace wcmps

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "wcmps/case/case.hpp"
-#include "wcmps/io/toml_reader.hpp"
+#include "wcmps/case/toml_reader.hpp"
 
 #include <string>
 #include <vector>

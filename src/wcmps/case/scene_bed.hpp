@@ -4,8 +4,8 @@
 #pragma once
 
 #include "wcmps/case/case.hpp"
+#include "wcmps/case/toml_reader.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
-#include "wcmps/io/toml_reader.hpp"
 
 namespace wcmps {
 

@@ -3,7 +3,9 @@
 // and, for an unstable run, where it failed. Written atomically at the end of a run.
 #pragma once
 
-#include "wcmps/run.hpp"
+#include "wcmps/case/case.hpp"
+#include "wcmps/io/run_result.hpp"
+#include "wcmps/solver.hpp"
 
 #include <filesystem>
 

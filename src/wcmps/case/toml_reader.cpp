@@ -1,4 +1,4 @@
-#include "wcmps/io/toml_reader.hpp"
+#include "wcmps/case/toml_reader.hpp"
 
 #include <cmath>
 #include <filesystem>

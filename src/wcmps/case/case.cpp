@@ -1,6 +1,8 @@
-#include "wcmps/operator_constants.hpp"
-
 #include "wcmps/case/case.hpp"
+
+#include "wcmps/boundaries/open_boundaries.hpp"
+
+#include <cmath>
 
 namespace wcmps {
 
@@ -15,5 +17,8 @@ OperatorConstants operatorConstants(const CaseConfig& c) {
   k.solidWeight = 1.0 / c.wallSubdivision;
   return k;
 }
+
+OpenBoundaries::OpenBoundaries(const CaseConfig& c)
+    : OpenBoundaries(c.inlet, c.outlet, c.spacing, c.density, std::abs(c.gravity.y()), c.storageParticles) {}
 
 }  // namespace wcmps
