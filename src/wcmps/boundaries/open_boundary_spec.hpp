@@ -1,6 +1,7 @@
 // What an inlet and an outlet of a case are (the [inlet] and [outlet] tables of
 // mpsCases/README.md). Here, below case/, so that the boundaries take them without
-// knowing the whole case.
+// knowing the whole case. The member initialisers are the case file's defaults (the
+// loader reads them back), except where a default follows from other keys.
 #pragma once
 
 #include <cmath>
@@ -24,11 +25,14 @@ struct InletSpec {
   double velocity = 0.0;  // m/s, depth-and-velocity mode (mean over the depth)
   double discharge = 0.0; // m^2/s, discharge mode
   double powerExponent = 7.0;  // u ~ (y/h)^(1/m) for the power profile
-  int layers = 0;              // buffer length / fixed inlet thickness in spacings
-  double depthGaugeOffset = 0.0;  // discharge mode: depth measured this far downstream (m)
+  int layers = 0;              // buffer length / fixed inlet thickness in spacings (case: ceil(re_laplacian))
+  double depthGaugeOffset = 0.0;  // discharge mode: depth measured this far downstream (m; case: 5 dl)
   double depthRelaxation = 0.1;   // s, discharge mode: time constant of the depth update
   double minGap = 0.95;           // fixed: free room (spacings) a new particle needs
-  double rampTime = 0.0;          // s: the inflow velocity rises linearly from 0 over it
+  // s: the inflow velocity rises linearly from 0 over it. The pool starts at rest: a
+  // buffer moving at full speed from t = 0 rams it (a water hammer of rho c0 u, 3.9 kPa on
+  // the 45 deg ogee, which threw a surface particle off next to the inlet at dl = 2.5 mm).
+  double rampTime = 0.2;
 };
 
 struct OutletSpec {

@@ -169,7 +169,7 @@ void readWalls(std::vector<TableReader> tables, CaseConfig& c) {
     WallSpec w;
     w.name = t.string("name", "wall");
     w.points = t.vec2List("points", 2);
-    w.fluidOnLeft = t.string("fluid_side", "left", {"left", "right"}) == "left";
+    w.fluidOnLeft = choice(t, "fluid_side", w.fluidOnLeft, {{"left", true}, {"right", false}});
     for (std::size_t i = 1; i < w.points.size(); ++i)
       if ((w.points[i] - w.points[i - 1]).norm() < 1e-12) t.fail("points", "two consecutive points coincide");
     t.finish();
@@ -183,9 +183,9 @@ void readFluid(std::vector<TableReader> tables, CaseConfig& c, const Box& walls)
     FluidBlock b;
     b.min = t.vec2("min");
     b.max = t.vec2("max");
-    b.velocity = t.vec2("velocity", Vec2::Zero());
-    b.clipToWalls = t.boolean("clip_to_walls", false);
-    b.hydrostatic = t.boolean("hydrostatic", false);
+    b.velocity = t.vec2("velocity", b.velocity);
+    b.clipToWalls = t.boolean("clip_to_walls", b.clipToWalls);
+    b.hydrostatic = t.boolean("hydrostatic", b.hydrostatic);
     if (!(b.max.x() > b.min.x() && b.max.y() > b.min.y())) t.fail("max", "the fluid block must have max > min in x and y");
     // Fluid outside the walls: any part of the block on the solid side of a wall
     // (sampled on a 21 x 21 grid), or beyond the walls' horizontal extent.
@@ -217,16 +217,16 @@ void readProbes(std::vector<TableReader> tables, CaseConfig& c) {
 }
 
 void readInlet(TableReader t, CaseConfig& c) {
+  const InletSpec& d = kDefaults.inlet;
   InletSpec& in = c.inlet;
-  const std::string type = t.string("type", "none", {"none", "buffer", "fixed"});
-  in.type = type == "buffer" ? InletType::Buffer : type == "fixed" ? InletType::Fixed : InletType::None;
+  in.type = choice(t, "type", d.type, {{"none", InletType::None}, {"buffer", InletType::Buffer}, {"fixed", InletType::Fixed}});
   if (in.type == InletType::None) {
     t.finish();
     return;
   }
   in.x = t.number("x");
   in.bed = t.number("bed");
-  in.mode = t.string("mode", "depth", {"depth", "discharge"}) == "depth" ? InletMode::DepthVelocity : InletMode::Discharge;
+  in.mode = choice(t, "mode", d.mode, {{"depth", InletMode::DepthVelocity}, {"discharge", InletMode::Discharge}});
   in.depth = t.positive("depth");
   if (in.depth < c.spacing) t.fail("depth", "the inlet depth must be at least one particle spacing");
   if (in.mode == InletMode::DepthVelocity) {
@@ -237,25 +237,23 @@ void readInlet(TableReader t, CaseConfig& c) {
     in.velocity = in.discharge / in.depth;
     if (in.type == InletType::Fixed) t.fail("mode", "the fixed-particle inlet takes a depth and a velocity (mode = \"depth\")");
   }
-  in.profile = t.string("profile", "uniform", {"uniform", "power"}) == "uniform" ? InletProfile::Uniform : InletProfile::Power;
-  in.powerExponent = t.positive("power_exponent", 7.0);
+  in.profile = choice(t, "profile", d.profile, {{"uniform", InletProfile::Uniform}, {"power", InletProfile::Power}});
+  in.powerExponent = t.positive("power_exponent", d.powerExponent);
   in.layers = static_cast<int>(t.integer("layers", 1, 20, static_cast<long>(std::ceil(c.reLaplacian - 1e-9))));
   in.depthGaugeOffset = t.positive("depth_gauge_offset", 5.0 * c.spacing);
-  in.depthRelaxation = t.positive("depth_relaxation", 0.1);
-  in.minGap = t.number("min_gap", 0.95);
-  // The pool starts at rest: a buffer moving at full speed from t = 0 rams it (a water
-  // hammer of rho c0 u, 3.9 kPa on the 45 deg ogee, which threw a surface particle off
-  // next to the inlet at dl = 2.5 mm). The paper's scheme starts at full speed.
-  in.rampTime = t.number("ramp_time", c.scheme == Scheme::Paper ? 0.0 : 0.2);
+  in.depthRelaxation = t.positive("depth_relaxation", d.depthRelaxation);
+  in.minGap = t.number("min_gap", d.minGap);
+  // The paper's scheme starts at full speed.
+  in.rampTime = t.number("ramp_time", c.scheme == Scheme::Paper ? 0.0 : d.rampTime);
   if (!(in.rampTime >= 0.0)) t.fail("ramp_time", "must be >= 0 (s)");
   if (in.minGap < 0.0 || in.minGap > 1.0) t.fail("min_gap", "the free room a new particle needs is between 0 and 1 spacing");
   t.finish();
 }
 
 void readOutlet(TableReader t, CaseConfig& c) {
+  const OutletSpec& d = kDefaults.outlet;
   OutletSpec& out = c.outlet;
-  const std::string type = t.string("type", "none", {"none", "free", "depth"});
-  out.type = type == "free" ? OutletType::Free : type == "depth" ? OutletType::Depth : OutletType::None;
+  out.type = choice(t, "type", d.type, {{"none", OutletType::None}, {"free", OutletType::Free}, {"depth", OutletType::Depth}});
   if (out.type == OutletType::None) {
     t.finish();
     return;
@@ -264,7 +262,7 @@ void readOutlet(TableReader t, CaseConfig& c) {
   if (c.inlet.type != InletType::None && !(out.x > c.inlet.x + 2.0 * c.spacing))
     t.fail("x", "the outlet must lie downstream of the inlet (outlet.x > inlet.x)");
   if (out.type == OutletType::Free) {
-    out.sinkY = t.number("sink_y", -INFINITY);
+    out.sinkY = t.number("sink_y", d.sinkY);
   } else {
     out.bed = t.number("bed");
     out.depth = t.positive("depth");
