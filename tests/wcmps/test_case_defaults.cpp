@@ -3,31 +3,52 @@
 // README's rows (| `key` | type | default | meaning |) and holds them to what the loader
 // gives a case that leaves the keys out.
 #include "test_support.hpp"
+#include "wcmps/geometry/hump.hpp"
+#include "wcmps/geometry/wes_ogee.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace wcmps;
 
 namespace {
 
-// The default column of every key row under each `[table]` heading of the README.
+// The default column of every key row under each `[table]` heading of the README's
+// "Keys" section ("top" for the top level). A row of several keys ("| `a`, `b` | ...")
+// gives each key its own part of a comma-separated default, or the whole default when
+// the parts do not match the keys; a key in two rows keeps the later row's.
 std::map<std::string, std::string> readmeDefaults() {
   std::ifstream in(test::sourcePath("mpsCases/README.md"));
   std::map<std::string, std::string> out;
-  const std::regex heading(R"(^`\[+(\w+)\]+`)"), row(R"(^\| `(\w+)` \| .*? \| (.*?) \| [^|]*)");
+  const std::regex heading(R"(^`\[+(\w+)\]+`)"), row(R"(^\| ((?:`\w+`(?:, )?)+) \| .*? \| (.*?) \| [^|]*)"),
+      name(R"(`(\w+)`)");
   std::string line, table;
   std::smatch m;
   while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) table.clear();
+    if (line == "Top level") table = "top";
     if (std::regex_search(line, m, heading)) table = m[1];
     // the type column may hold "\|" (alternatives): split on unescaped bars only
     std::string cells = std::regex_replace(line, std::regex(R"(\\\|)"), "/");
-    if (!table.empty() && std::regex_search(cells, m, row)) out[table + "." + m[1].str()] = m[2];
+    if (table.empty() || !std::regex_search(cells, m, row)) continue;
+    const std::string keys = m[1], cell = m[2];
+    std::vector<std::string> names, parts;
+    for (std::sregex_iterator k(keys.begin(), keys.end(), name), end; k != end; ++k) names.push_back((*k)[1]);
+    for (std::size_t from = 0;;) {
+      const auto comma = cell.find(", ", from);
+      parts.push_back(cell.substr(from, comma == std::string::npos ? std::string::npos : comma - from));
+      if (comma == std::string::npos) break;
+      from = comma + 2;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) out[table + "." + names[i]] = parts.size() == names.size() ? parts[i] : cell;
   }
   return out;
 }
@@ -117,10 +138,148 @@ max = [0.5, 0.2]
       {"mps.wall_force", {!c.pressure.wallNormalOnly, "\"pairwise\""}},
       {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},
       {"mps.kernel", {c.kernel == KernelShape::Mps, "\"mps\""}},
+      {"mps.scheme", {c.scheme == Scheme::Default, "\"default\""}},
+      {"mps.wall_layout", {c.wallLayout == WallLayout::Geometry, "\"geometry\""}},
+      {"mps.pressure_gradient", {c.pressure.form == PressureGradientForm::Conservative, "\"conservative\""}},
+      {"mps.gradient_correction", {!c.pressure.corrected, "false"}},
+      {"mps.shifting_velocity_correction", {c.shiftingVelocityCorrection, "true"}},
   };
   for (const auto& [key, expected] : choices) {
     ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
     EXPECT_TRUE(expected.first) << key << ": the loader's default is not " << expected.second;
     EXPECT_EQ(readme.at(key).rfind(expected.second, 0), 0u) << key << ": README says " << readme.at(key);
+  }
+}
+
+// The scene's tables: the top level, [particles], [physics]'s gravity, [time]'s
+// intervals, [[walls]], [[fluid]], [inlet], [outlet], [storage], [averaging] and [domain]
+// on a tank and on a channel that leave out every key with a default; [bed] and [mesh]
+// on the case files that leave theirs out. Defaults that follow from other keys are
+// held to the README's words and to the loader's value.
+TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfTheSceneTables) {
+  const auto readme = readmeDefaults();
+  auto says = [&](const std::string& key, const std::string& text) {
+    ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
+    EXPECT_EQ(readme.at(key), text) << key;
+  };
+  auto number = [&](const std::string& key) {
+    EXPECT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
+    return readme.count(key) ? leadingNumber(readme.at(key)) : std::nan("");
+  };
+  const std::string tank = R"(
+[particles]
+spacing = 0.02
+[eos]
+u_max = 1.0
+[time]
+end_time = 0.1
+[[walls]]
+points = [[0.0, 0.5], [0.0, 0.0], [2.0, 0.0], [2.0, 0.5]]
+[[fluid]]
+min = [0.4, 0.0]
+max = [1.0, 0.2]
+)";
+  const std::string openEnds = R"(
+[inlet]
+type = "buffer"
+x = 0.2
+bed = 0.0
+depth = 0.1
+velocity = 0.5
+[outlet]
+type = "free"
+x = 1.8
+)";
+
+  {
+    SCOPED_TRACE("closed tank");
+    const CaseConfig c = loadCaseText(tank + "[averaging]\nstart = 0.05\n", "minimal.toml");
+    says("top.name", "file stem");
+    EXPECT_EQ(c.name, "minimal");
+    says("particles.lattice_origin", "[0, 0]");
+    EXPECT_EQ(c.latticeOrigin, Vec2(0.0, 0.0));
+    says("physics.gravity", "[0, -9.81]");
+    EXPECT_EQ(c.gravity, Vec2(0.0, -9.81));
+    says("time.output_interval", "end_time/20");
+    EXPECT_DOUBLE_EQ(c.outputInterval, c.endTime / 20.0);
+    says("time.probe_interval", "output_interval/10");
+    EXPECT_DOUBLE_EQ(c.probeInterval, c.outputInterval / 10.0);
+    says("walls.name", "\"wall\"");
+    EXPECT_EQ(c.walls.at(0).name, "wall");
+    says("walls.fluid_side", "\"left\"");
+    EXPECT_TRUE(c.walls.at(0).fluidOnLeft);
+    says("fluid.velocity", "[0, 0]");
+    EXPECT_EQ(c.fluid.at(0).velocity, Vec2(0.0, 0.0));
+    says("fluid.clip_to_walls", "false");
+    EXPECT_FALSE(c.fluid.at(0).clipToWalls);
+    says("fluid.hydrostatic", "false");
+    EXPECT_FALSE(c.fluid.at(0).hydrostatic);
+    says("inlet.type", "\"none\"");
+    EXPECT_EQ(c.inlet.type, InletType::None);
+    says("outlet.type", "\"none\"");
+    EXPECT_EQ(c.outlet.type, OutletType::None);
+    says("storage.particles", "max(2000, half the fluid) with open boundaries");
+    EXPECT_EQ(c.storageParticles, 0);  // no open boundary
+    says("averaging.start", "—");
+    says("averaging.end", "end_time");
+    ASSERT_TRUE(c.averagingWindow);
+    EXPECT_DOUBLE_EQ(c.averagingWindow->second, c.endTime);
+    says("mps.dummy_layers", "ceil(max r_e/Δl) − 1");
+    EXPECT_EQ(c.dummyLayers, static_cast<int>(std::ceil(std::max(c.reDensity, c.reLaplacian))) - 1);
+    // the walls' extent [0, 2] x [0, 0.5], the dummy layers and two spacings around it,
+    // half its height above
+    says("domain.min", "walls' extent + dummy layers");
+    says("domain.max", "+ half the height above");
+    const double margin = (c.dummyLayers + 2) * c.spacing;
+    EXPECT_NEAR((c.domain.min - Vec2(-margin, -margin)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((c.domain.max - Vec2(2.0 + margin, 0.5 + std::max(margin, 0.25))).norm(), 0.0, 1e-12);
+  }
+  for (const bool paper : {false, true}) {
+    SCOPED_TRACE(paper ? "channel, scheme paper" : "channel");
+    const CaseConfig c = loadCaseText(tank + openEnds, "channel.toml",
+                                      paper ? std::vector<std::string>{"mps.scheme=\"paper\""} : std::vector<std::string>{});
+    says("inlet.mode", "\"depth\"");
+    EXPECT_EQ(c.inlet.mode, InletMode::DepthVelocity);
+    says("inlet.profile", "\"uniform\"");
+    EXPECT_EQ(c.inlet.profile, InletProfile::Uniform);
+    EXPECT_DOUBLE_EQ(c.inlet.powerExponent, number("inlet.power_exponent"));
+    says("inlet.layers", "ceil(re_laplacian)");
+    EXPECT_EQ(c.inlet.layers, static_cast<int>(std::ceil(c.reLaplacian)));
+    says("inlet.depth_gauge_offset", "5 Δl");
+    EXPECT_DOUBLE_EQ(c.inlet.depthGaugeOffset, 5.0 * c.spacing);
+    EXPECT_DOUBLE_EQ(c.inlet.depthRelaxation, number("inlet.depth_relaxation"));
+    EXPECT_DOUBLE_EQ(c.inlet.minGap, number("inlet.min_gap"));
+    ASSERT_TRUE(readme.count("inlet.ramp_time"));
+    EXPECT_DOUBLE_EQ(c.inlet.rampTime, paper ? paperNumber(readme.at("inlet.ramp_time")) : number("inlet.ramp_time"));
+    says("outlet.sink_y", "−∞");
+    EXPECT_EQ(c.outlet.sinkY, -std::numeric_limits<double>::infinity());
+    // 0.6 m x 0.2 m of fluid at 0.02 m: 300 particles, half of them under the floor of 2000
+    EXPECT_EQ(c.storageParticles, 2000);
+  }
+  {
+    SCOPED_TRACE("curvedBed_q1115.toml: [bed] type = \"hump\" and a [mesh] with cell_size and top only");
+    const CaseConfig c = loadCase(test::sourcePath("mpsCases/curvedBed_q1115.toml"));
+    const auto* hump = dynamic_cast<const geometry::Hump*>(c.bed.get());
+    ASSERT_NE(hump, nullptr);
+    // upstream_length and downstream_length: the hump's row, the later one of the two
+    EXPECT_DOUBLE_EQ(hump->params().height, number("bed.height"));
+    EXPECT_DOUBLE_EQ(hump->params().sigmaUpstream, number("bed.sigma_upstream"));
+    EXPECT_DOUBLE_EQ(hump->params().sigmaDownstream, number("bed.sigma_downstream"));
+    EXPECT_DOUBLE_EQ(hump->params().upstreamLength, number("bed.upstream_length"));
+    EXPECT_DOUBLE_EQ(hump->params().downstreamLength, number("bed.downstream_length"));
+    ASSERT_TRUE(c.mesh);
+    says("mesh.thickness", "cell_size");
+    EXPECT_DOUBLE_EQ(c.mesh->thickness, c.mesh->cellSize);
+    EXPECT_DOUBLE_EQ(c.mesh->farCellFactor, number("mesh.far_cell_factor"));
+    says("mesh.fine_from", "the inlet");
+    EXPECT_EQ(c.mesh->fineFrom, -std::numeric_limits<double>::infinity());
+  }
+  {
+    SCOPED_TRACE("ogee45_H100.toml: [bed] type = \"wes_ogee\" without upstream_height");
+    const CaseConfig c = loadCase(test::sourcePath("mpsCases/ogee45_H100.toml"));
+    const auto* ogee = dynamic_cast<const geometry::WesOgee*>(c.bed.get());
+    ASSERT_NE(ogee, nullptr);
+    says("bed.upstream_height", "`weir_height`");
+    EXPECT_DOUBLE_EQ(ogee->params().upstreamHeight, ogee->params().weirHeight);
   }
 }
