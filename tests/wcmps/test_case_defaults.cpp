@@ -67,6 +67,21 @@ double paperNumber(const std::string& cell) {
   return at == std::string::npos ? leadingNumber(cell) : leadingNumber(cell.substr(at + 7));
 }
 
+// A case with only what the loader requires: a 1 m x 0.5 m tank, 0.5 m x 0.2 m of water.
+const std::string kMinimalCase = R"(
+[particles]
+spacing = 0.02
+[eos]
+u_max = 1.0
+[time]
+end_time = 0.1
+[[walls]]
+points = [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [1.0, 0.5]]
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.5, 0.2]
+)";
+
 }  // namespace
 
 TEST(CaseDefaults, TheReadmePrintsTheLoadersDefaults) {
@@ -95,20 +110,7 @@ TEST(CaseDefaults, TheReadmePrintsTheLoadersDefaults) {
 // what the loader requires.
 TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
   const auto readme = readmeDefaults();
-  const CaseConfig c = loadCaseText(R"(
-[particles]
-spacing = 0.02
-[eos]
-u_max = 1.0
-[time]
-end_time = 0.1
-[[walls]]
-points = [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [1.0, 0.5]]
-[[fluid]]
-min = [0.0, 0.0]
-max = [0.5, 0.2]
-)",
-                                    "minimal.toml");
+  const CaseConfig c = loadCaseText(kMinimalCase, "minimal.toml");
   const std::map<std::string, double> numbers = {
       {"physics.density", c.density},
       {"physics.viscosity", c.viscosity},
@@ -153,9 +155,9 @@ max = [0.5, 0.2]
 
 // The scene's tables: the top level, [particles], [physics]'s gravity, [time]'s
 // intervals, [[walls]], [[fluid]], [inlet], [outlet], [storage], [averaging] and [domain]
-// on a tank and on a channel that leave out every key with a default; [bed] and [mesh]
-// on the case files that leave theirs out. Defaults that follow from other keys are
-// held to the README's words and to the loader's value.
+// on the minimal tank and on a channel made of it, leaving out every key with a default;
+// [bed] and [mesh] on the case files that leave theirs out. Defaults that follow from
+// other keys are held to the README's words and to the loader's value.
 TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfTheSceneTables) {
   const auto readme = readmeDefaults();
   auto says = [&](const std::string& key, const std::string& text) {
@@ -166,34 +168,21 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfTheSceneTables) {
     EXPECT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
     return readme.count(key) ? leadingNumber(readme.at(key)) : std::nan("");
   };
-  const std::string tank = R"(
-[particles]
-spacing = 0.02
-[eos]
-u_max = 1.0
-[time]
-end_time = 0.1
-[[walls]]
-points = [[0.0, 0.5], [0.0, 0.0], [2.0, 0.0], [2.0, 0.5]]
-[[fluid]]
-min = [0.4, 0.0]
-max = [1.0, 0.2]
-)";
   const std::string openEnds = R"(
 [inlet]
 type = "buffer"
-x = 0.2
+x = 0.1
 bed = 0.0
 depth = 0.1
 velocity = 0.5
 [outlet]
 type = "free"
-x = 1.8
+x = 0.9
 )";
 
   {
     SCOPED_TRACE("closed tank");
-    const CaseConfig c = loadCaseText(tank + "[averaging]\nstart = 0.05\n", "minimal.toml");
+    const CaseConfig c = loadCaseText(kMinimalCase + "[averaging]\nstart = 0.05\n", "minimal.toml");
     says("top.name", "file stem");
     EXPECT_EQ(c.name, "minimal");
     says("particles.lattice_origin", "[0, 0]");
@@ -226,17 +215,17 @@ x = 1.8
     EXPECT_DOUBLE_EQ(c.averagingWindow->second, c.endTime);
     says("mps.dummy_layers", "ceil(max r_e/Δl) − 1");
     EXPECT_EQ(c.dummyLayers, static_cast<int>(std::ceil(std::max(c.reDensity, c.reLaplacian))) - 1);
-    // the walls' extent [0, 2] x [0, 0.5], the dummy layers and two spacings around it,
+    // the walls' extent [0, 1] x [0, 0.5], the dummy layers and two spacings around it,
     // half its height above
     says("domain.min", "walls' extent + dummy layers");
     says("domain.max", "+ half the height above");
     const double margin = (c.dummyLayers + 2) * c.spacing;
     EXPECT_NEAR((c.domain.min - Vec2(-margin, -margin)).norm(), 0.0, 1e-12);
-    EXPECT_NEAR((c.domain.max - Vec2(2.0 + margin, 0.5 + std::max(margin, 0.25))).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((c.domain.max - Vec2(1.0 + margin, 0.5 + std::max(margin, 0.25))).norm(), 0.0, 1e-12);
   }
   for (const bool paper : {false, true}) {
     SCOPED_TRACE(paper ? "channel, scheme paper" : "channel");
-    const CaseConfig c = loadCaseText(tank + openEnds, "channel.toml",
+    const CaseConfig c = loadCaseText(kMinimalCase + openEnds, "channel.toml",
                                       paper ? std::vector<std::string>{"mps.scheme=\"paper\""} : std::vector<std::string>{});
     says("inlet.mode", "\"depth\"");
     EXPECT_EQ(c.inlet.mode, InletMode::DepthVelocity);
@@ -253,7 +242,7 @@ x = 1.8
     EXPECT_DOUBLE_EQ(c.inlet.rampTime, paper ? paperNumber(readme.at("inlet.ramp_time")) : number("inlet.ramp_time"));
     says("outlet.sink_y", "−∞");
     EXPECT_EQ(c.outlet.sinkY, -std::numeric_limits<double>::infinity());
-    // 0.6 m x 0.2 m of fluid at 0.02 m: 300 particles, half of them under the floor of 2000
+    // 0.5 m x 0.2 m of water at 0.02 m: 250 particles, half of them under the floor of 2000
     EXPECT_EQ(c.storageParticles, 2000);
   }
   {
