@@ -1,16 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One GoogleTest executable per source area; each globs its own folder, so a new
-# test file needs no edit here. Tests that run the driver get its path and the
-# source tree through compile definitions.
+# One GoogleTest executable per library; each globs its folder of tests/wcmps and the
+# folders below it, so a new test file needs no edit here. The folders follow
+# src/wcmps's: a source's tests are test_<source name>.cpp in the folder of the same
+# name; tests of whole scenes, test_<scene>.cpp, sit at the top. EXCLUDE: folders that
+# another executable takes. Tests that run the driver get its path and the source tree
+# through compile definitions.
 function(wcmps_test_area name dir lib)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  cmake_parse_arguments(PARSE_ARGV 3 area "" "" "EXCLUDE")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  foreach(folder IN LISTS area_EXCLUDE)
+    list(FILTER sources EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${folder}/")
+  endforeach()
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest GTest::gtest_main wcmps_warnings ${ARGN})
+  # the shared helpers (test_support.hpp, ...) by name from every folder
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest GTest::gtest_main wcmps_warnings ${area_UNPARSED_ARGUMENTS})
   target_compile_definitions(${name} PRIVATE
     WCMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WCMPS_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -21,9 +30,9 @@ function(wcmps_test_area name dir lib)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-wcmps_test_area(wcmps_tests wcmps wcmps)
+wcmps_test_area(wcmps_tests wcmps wcmps EXCLUDE geometry)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/serial_tests.cmake)
-wcmps_test_area(geometry_tests geometry wcmps_geometry)
+wcmps_test_area(geometry_tests wcmps/geometry wcmps_geometry)
 if(WCMPS_BUILD_COMPARE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
   add_subdirectory(compare)
 endif()
