@@ -19,3 +19,11 @@ add_test(NAME repo_apt_sources
   COMMAND ${REPO_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/apt_sources.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(repo_no_archive_hosts repo_no_archive_hosts_self_test repo_apt_sources PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS repo)
+
+# Every include in src/wcmps points down the layers (geometry, base, physics, boundaries,
+# case, solver, io, run), so that a folder can be read and tested without the ones above.
+add_test(NAME repo_include_layers
+  COMMAND ${REPO_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME repo_include_layers_self_test
+  COMMAND ${REPO_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.sh --self-test)
+set_tests_properties(repo_include_layers repo_include_layers_self_test PROPERTIES TIMEOUT 60 LABELS repo)
