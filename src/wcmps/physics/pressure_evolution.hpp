@@ -10,7 +10,7 @@
 //   <div u>_i = (d / S) sum_j (u_j - u_i).r_ij (-W'(r_ij)) / r_ij,  S = sum_lattice(-W' r),
 // the gradient's adjoint: then the work of the pressure forces is exactly the change of the
 // elastic energy sum_i V p_i^2 / (2 rho0 c0^2), and an inviscid block keeps its energy
-// (d/dt of n_i itself, scaled; tests/wcmps/test_pressure_evolution.cpp). The MPS divergence
+// (d/dt of n_i itself, scaled; tests/wcmps/physics/test_pressure_evolution.cpp). The MPS divergence
 // beside that gradient is not its adjoint, and the mismatch feeds particle noise.
 //   <lap f>_i = (2d / (lambda n0)) sum_j (f_j - f_i) W_ij            (eq. (12)),
 // both over r_e of the number density; h = r_e / 2. Wall and dummy particles count in the

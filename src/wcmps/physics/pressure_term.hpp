@@ -16,7 +16,7 @@
 // (after Suzuki et al. 2007's Hamiltonian MPS), so an inviscid block keeps its energy. With
 // W/r the pair force is not the derivative of any function of the n_i: a free block gains
 // 22 % of its energy in 0.4 acoustic times at either time step
-// (tests/wcmps/test_conservative_gradient.cpp); in a flow that energy is particle noise,
+// (tests/wcmps/physics/test_conservative_gradient.cpp); in a flow that energy is particle noise,
 // which the viscous terms and the walls then take out of the mean flow.
 // [project] Wall force "normal" (`[mps] wall_force`): a wall particle's term keeps only
 // the part of r_ij along the wall's normal at j, so a wall pushes the water off but
