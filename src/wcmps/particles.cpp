@@ -29,6 +29,8 @@ void Particles::add(Kind k, const Vec2& position, const Vec2& velocity) {
   surface.push_back(0);
   nx.push_back(0.0f);
   ny.push_back(0.0f);
+  apx.push_back(0.0f);
+  apy.push_back(0.0f);
 }
 
 void Particles::reserve(std::size_t count) {
@@ -38,6 +40,8 @@ void Particles::reserve(std::size_t count) {
   id.reserve(count);
   nx.reserve(count);
   ny.reserve(count);
+  apx.reserve(count);
+  apy.reserve(count);
 }
 
 std::size_t Particles::count(Kind k) const noexcept {
@@ -62,7 +66,7 @@ std::size_t Particles::bytes() const noexcept {
   std::size_t total = 0;
   for (const auto* a : {&x, &y, &u, &v, &p, &n}) total += a->capacity() * sizeof(double);
   return total + kind.capacity() * sizeof(Kind) + surface.capacity() + id.capacity() * sizeof(std::uint32_t) +
-         (nx.capacity() + ny.capacity()) * sizeof(float);
+         (nx.capacity() + ny.capacity() + apx.capacity() + apy.capacity()) * sizeof(float);
 }
 
 namespace {
@@ -88,6 +92,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   std::vector<float> f;
   applyOrder(nx, order, f);
   applyOrder(ny, order, f);
+  applyOrder(apx, order, f);
+  applyOrder(apy, order, f);
 }
 
 }  // namespace wcmps

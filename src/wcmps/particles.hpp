@@ -28,6 +28,9 @@ struct Particles {
   std::vector<std::uint8_t> surface;  // 1 when eq. (22) marks a free-surface particle
   std::vector<std::uint32_t> id;      // stable across re-sorts
   std::vector<float> nx, ny;          // wall particles: unit normal into the fluid (wall law)
+  // Fluid particles: the last step's pressure acceleration -(1/rho0) grad p, m/s^2 (the
+  // generalized walls extrapolate the fluid's pressure with it: physics/wall_pressure.hpp).
+  std::vector<float> apx, apy;
 
   [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
   [[nodiscard]] Vec2 position(std::size_t i) const { return {x[i], y[i]}; }

@@ -15,10 +15,9 @@ struct Scratch {
   std::vector<double> shiftU, shiftV;  // its velocity correction, m/s
   std::vector<double> pOld;            // density = "continuity": pressures at the start of the step
   std::vector<double> pAdded;          // density = "continuity": the correction's share of p
-  std::vector<double> convX, convY;    // generalized walls: each fluid particle's (u.grad) u, m/s^2
   [[nodiscard]] std::size_t bytes() const noexcept {
     std::size_t total = 0;
-    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded, &convX, &convY}) total += a->capacity() * sizeof(double);
+    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded}) total += a->capacity() * sizeof(double);
     return total;
   }
   void resize(std::size_t n) {

@@ -47,12 +47,10 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       boundaries_(config),
       wallDistance_(config.walls) {
   scratch_.resize(particles_.size());
-  // The generalized walls carry the fluid's pressure with its steady acceleration (u.grad) u;
-  // zero before the first step: the water is taken to be at rest, the extension hydrostatic.
-  viscosity_.convective = config_.wallPressure == WallPressure::Generalized;
-  if (viscosity_.convective) {
-    scratch_.convX.assign(particles_.size(), 0.0);
-    scratch_.convY.assign(particles_.size(), 0.0);
+  // Before the first step the water is taken to be in hydrostatic balance, -grad p / rho = -g.
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    particles_.apx[i] = static_cast<float>(-config_.gravity.x());
+    particles_.apy[i] = static_cast<float>(-config_.gravity.y());
   }
   updateNeighbours();
   numberDensityAndPressure(0.0);  // so that the state at t = 0 carries n and p
@@ -140,7 +138,7 @@ void Solver::numberDensityAndPressure(double dt) {
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
   if (config_.wallPressure != WallPressure::Eos)
     extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative,
-                            config_.wallPressure == WallPressure::Generalized ? &scratch_ : nullptr);
+                            config_.wallPressure == WallPressure::Generalized);
   runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
 }
 
@@ -164,6 +162,8 @@ std::optional<Instability> Solver::correct() {
     if (!ps.isFluid(i)) continue;
     const double du = dt * scratch_.px[i], dv = dt * scratch_.py[i];
     moveMax = std::max(moveMax, dt * (std::hypot(ps.u[i], ps.v[i]) + std::hypot(du, dv)));  // |u*| + |du|
+    ps.apx[i] = static_cast<float>(scratch_.px[i]);
+    ps.apy[i] = static_cast<float>(scratch_.py[i]);
     ps.u[i] += du;  // (17): u^{t+1} = u* - dt/rho grad p
     ps.v[i] += dv;
     ps.x[i] += dt * du;  // (17): r^{t+1} = r* + dt (u^{t+1} - u*)

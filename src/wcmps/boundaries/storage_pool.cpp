@@ -31,6 +31,8 @@ std::size_t StoragePool::take(Particles& ps, Kind kind, const Vec2& position, co
   ps.p[i] = 0.0;
   ps.n[i] = 0.0;
   ps.surface[i] = 0;
+  ps.apx[i] = 0.0f;  // no pressure acceleration of its own until its first step as fluid
+  ps.apy[i] = 0.0f;
   --available_;
   fewest_ = std::min(fewest_, available_);
   return i;

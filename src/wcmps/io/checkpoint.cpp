@@ -75,6 +75,7 @@ template <class IO, class P>
 void particles(IO& io, P& ps) {
   io.array(ps.x), io.array(ps.y), io.array(ps.u), io.array(ps.v), io.array(ps.p), io.array(ps.n);
   io.array(ps.kind), io.array(ps.surface), io.array(ps.id), io.array(ps.nx), io.array(ps.ny);
+  io.array(ps.apx), io.array(ps.apy);
 }
 
 template <class IO, class S>
@@ -153,7 +154,7 @@ Checkpoint readCheckpoint(const fs::path& file) {
   if (!in || std::memcmp(end, kEnd, sizeof kEnd) != 0) r.fail("truncated checkpoint");
   const auto n = c.solver.particles.x.size();
   for (std::size_t size : {c.solver.particles.y.size(), c.solver.particles.kind.size(), c.solver.particles.id.size(),
-                           c.solver.particles.nx.size()})
+                           c.solver.particles.nx.size(), c.solver.particles.apx.size()})
     if (size != n) r.fail("inconsistent particle arrays");
   return c;
 }

@@ -17,7 +17,8 @@
 
 namespace wcmps {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the flow's largest speed joined the step state
+// 2: the flow's largest speed joined the step state; 3: the particles' pressure acceleration
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 struct Checkpoint {
   std::uint64_t caseHash = 0;

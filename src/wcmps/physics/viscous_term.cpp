@@ -22,7 +22,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
     for (long i = 0; i < count; ++i) {
       if (!ps.isFluid(static_cast<std::size_t>(i))) continue;
       double nu = s.molecular;
-      if (s.sps || s.convective) {
+      if (s.sps) {
         const auto ii = static_cast<std::size_t>(i);
         const double ui = ps.u[ii], vi = ps.v[ii];
         VelocityGradient g;
@@ -37,11 +37,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
           g.dvdy += dv * dy * f;
         });
         g.dudx *= scale, g.dudy *= scale, g.dvdx *= scale, g.dvdy *= scale;
-        if (s.sps) nu += smagorinskyViscosity(g, s.smagorinsky, k.spacing);
-        if (s.convective) {
-          scratch.convX[ii] = ui * g.dudx + vi * g.dudy;
-          scratch.convY[ii] = ui * g.dvdx + vi * g.dvdy;
-        }
+        nu += smagorinskyViscosity(g, s.smagorinsky, k.spacing);
       }
       scratch.nuEff[static_cast<std::size_t>(i)] = nu;
       largest = std::max(largest, nu);

@@ -28,7 +28,6 @@ struct ViscositySettings {
   double smagorinsky = 0.18;
   WallLaw wallLaw;
   double wallDepth = 0.0;  // m: how far the wall particles lie behind the wall line (layout)
-  bool convective = false;  // also fill scratch.convX/convY with (u.grad) u
 };
 
 // Fills scratch.nuEff for fluid particles; returns the largest value.

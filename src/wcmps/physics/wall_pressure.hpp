@@ -9,17 +9,15 @@
 // particles behind them carry none); "generalized" to every solid layer, which then all
 // enter the pressure gradient, so the fluid near a wall sees a full, smooth pressure field
 // across it (Adami et al.'s generalized wall). The generalized wall carries each fluid
-// neighbour's pressure with that particle's own steady acceleration (u.grad) u
-// (Scratch::convX, from the velocity gradient of the prediction) beside gravity:
-//   p_w = sum_f (p_f + rho0 ((u.grad) u_f - g).(r_f - r_w)) W / sum_f W,
-// the pressure gradient of steady inviscid flow, -grad p / rho0 = (u.grad) u - g, carried
-// into the solid. Why: where the water turns over a convex bed its pressure falls towards
-// the bed by rho u^2 / R per metre; the hydrostatic extension ignores that and gives the
-// wall more pressure than the water next to it has, which pushes the bed rows off the crest
-// and slows them (docs/validation/generalized-walls.md). The particle's own pressure
-// acceleration would say the same in steady flow, but it is the wall's pressure of the step
-// before fed back: where a jet strikes a wall that loop kicked the front particles off at
-// twice their speed. In still water both forms are the hydrostatic one.
+// neighbour's pressure with that particle's own pressure gradient, -rho0 a_f (a_f its
+// last step's pressure acceleration, Particles::apx), in place of the hydrostatic rho0 g:
+//   p_w = sum_f (p_f + rho0 a_f.(r_f - r_w)) W / sum_f W,
+// a first-order extension of the fluid's pressure field into the solid. Why: where the
+// water turns over a convex bed its pressure falls towards the bed by rho u^2 / R per metre;
+// the hydrostatic extension ignores that and gives the wall more pressure than the water
+// next to it has, which pushes the bed rows off the crest and slows them (the ogee crest's
+// bottom row and its C, mpsCases/README.md "Generalized walls"). In still water a_f = -g and
+// both forms agree.
 #pragma once
 
 #include "wcmps/neighbour_list.hpp"
@@ -30,11 +28,11 @@
 
 namespace wcmps {
 
-// Overwrites p of every wall particle with the hydrostatic extension; with generalized (the
-// generalized wall: its convX/convY filled) of every wall and dummy particle with the
-// fluid's steady acceleration (above; the dummy particles' neighbour lists must then be
-// built: NeighbourList::build). Tension clipped to zero when clampNegative.
+// Overwrites p of every wall particle with the hydrostatic extension; with withDummies (the
+// generalized wall) of every wall and dummy particle with the fluid's own gradient (above;
+// the dummy particles' neighbour lists must then be built: NeighbourList::build). Tension
+// clipped to zero when clampNegative.
 void extrapolateWallPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                             const Vec2& gravity, bool clampNegative, const Scratch* generalized = nullptr);
+                             const Vec2& gravity, bool clampNegative, bool withDummies = false);
 
 }  // namespace wcmps
