@@ -6,9 +6,10 @@
 // order, that a cell search would: results are unchanged, only the candidate
 // scanning (9 cells, about 3x the neighbours) is done once instead of four times.
 //
-// The sweeps after the prediction run at the predicted positions r*. Each particle
-// moves less than dl/2 in a step (the solver stops the run otherwise), so a list
-// built with radius r_e + dl still holds every pair closer than r_e at r*.
+// The sweeps after the prediction run at the predicted positions r* and the corrected
+// ones. The solver builds the lists with radius r_e plus twice the most a particle can
+// move in the step (Solver::pairMargin, at most dl/2 each: the solver stops the run
+// otherwise), so they still hold every pair closer than r_e there.
 //
 // Only particles that run a sweep get a list: fluid, wall, fixed-inlet and buffer
 // particles (the last three need n and p), and dummy particles when they carry a pressure
