@@ -411,7 +411,7 @@ CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::v
 
   const double cells = (c.domain.max - c.domain.min).prod() / std::pow(c.spacing * std::max(c.reDensity + 1.0, c.reLaplacian), 2);
   const double particles = estimatedParticles(c);
-  if (particles > kMaxParticles || cells > 2.0e8) {
+  if (particles > kMaxParticles || cells > kMaxCells) {
     std::ostringstream why;
     why << "the case asks for about " << particles << " particles (limit " << kMaxParticles
         << "); refused before allocating";

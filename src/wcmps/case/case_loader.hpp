@@ -14,6 +14,8 @@ namespace wcmps {
 // The most particles a case may ask for; beyond it the case is refused before
 // anything is allocated (about 100 bytes a particle).
 inline constexpr double kMaxParticles = 5.0e7;
+// The most cells a case may ask for: the neighbour grid's, or a [mesh]'s box.
+inline constexpr double kMaxCells = 2.0e8;
 
 [[nodiscard]] CaseConfig loadCase(const std::string& file, const std::vector<std::string>& overrides = {});
 // The same from the text of a case file (`name` stands for the file in messages).

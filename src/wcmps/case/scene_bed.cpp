@@ -1,9 +1,12 @@
 #include "wcmps/case/scene_bed.hpp"
 
+#include "wcmps/case/case_loader.hpp"
 #include "wcmps/geometry/block_mesh_dict.hpp"
 #include "wcmps/geometry/hump.hpp"
 #include "wcmps/geometry/wes_ogee.hpp"
 
+#include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 namespace wcmps {
@@ -38,6 +41,14 @@ void readBed(TableReader t, CaseConfig& c) {
   } catch (const std::invalid_argument& e) {
     t.fail("type", std::string("the bed's parts do not fit: ") + e.what());
   }
+  double length = 0.0;
+  for (const auto& piece : c.bed->pieces()) length += piece->length();
+  if (!(length / c.spacing <= kMaxParticles)) {
+    std::ostringstream why;
+    why << "the bed is " << length / c.spacing << " particle spacings long (particles.spacing " << c.spacing
+        << "), more than the " << kMaxParticles << " particles a case may ask for; refused before sampling it";
+    t.fail("type", why.str());
+  }
   // The wall follows the bed polyline, sampled finely enough that resampling it at
   // the particle spacing stays on the curve.
   c.walls.insert(c.walls.begin(), WallSpec{"bed", c.bed->bedPolyline(0.25 * c.spacing).points, true});
@@ -61,6 +72,17 @@ void readMesh(TableReader t, CaseConfig& c) {
   m.cellSize = t.positive("cell_size");
   m.top = t.number("top");
   if (!(m.top > c.bed->bedHeight(0.0) + m.cellSize)) t.fail("top", "the top of the mesh must lie above the crest");
+  {
+    // The loader's limit on cells, applied to the mesh's box.
+    double bottom = m.top;
+    for (std::size_t j = 0; j < c.bed->jointCount(); ++j) bottom = std::min(bottom, c.bed->joint(j).y());
+    const double cells = (c.bed->xMax() - c.bed->xMin()) * (m.top - bottom) / (m.cellSize * m.cellSize);
+    if (!(cells <= kMaxCells)) {
+      std::ostringstream why;
+      why << "the mesh would hold about " << cells << " cells (limit " << kMaxCells << ")";
+      t.fail("cell_size", why.str());
+    }
+  }
   m.thickness = t.positive("thickness", m.cellSize);
   m.farCellFactor = t.number("far_cell_factor", m.farCellFactor);
   if (!(m.farCellFactor >= 1.0)) t.fail("far_cell_factor", "the largest cell must be at least the cell size (1: uniform)");

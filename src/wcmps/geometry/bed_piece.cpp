@@ -1,5 +1,7 @@
 #include "wcmps/geometry/bed_piece.hpp"
 
+#include "wcmps/geometry/whole_count.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,7 +18,7 @@ std::vector<Vec2> BedPiece::sample(double maxSegment) const {
   const double total = length();
   // The small tolerance keeps a length that is a whole multiple of maxSegment from
   // gaining a needless extra segment through rounding.
-  const auto n = std::max<long>(1, static_cast<long>(std::ceil(total / maxSegment - 1e-9)));
+  const auto n = std::max<long>(1, wholeCount(std::ceil(total / maxSegment - 1e-9), "BedPiece::sample"));
   std::vector<Vec2> out;
   out.reserve(static_cast<std::size_t>(n) + 1);
   for (long k = 0; k < n; ++k) out.push_back(point(total * static_cast<double>(k) / static_cast<double>(n)));

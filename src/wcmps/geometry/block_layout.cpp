@@ -1,5 +1,7 @@
 #include "wcmps/geometry/block_layout.hpp"
 
+#include "wcmps/geometry/whole_count.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -15,7 +17,7 @@ long BlockLayout::cellCount() const {
 int cellsAlong(std::initializer_list<double> sideLengths, double cellSize) {
   if (!(cellSize > 0.0) || sideLengths.size() == 0) throw std::invalid_argument("cellsAlong: need sides and a cell size > 0");
   const double mean = std::accumulate(sideLengths.begin(), sideLengths.end(), 0.0) / static_cast<double>(sideLengths.size());
-  return std::max(1, static_cast<int>(std::lround(mean / cellSize)));
+  return std::max(1, static_cast<int>(wholeCount(std::round(mean / cellSize), "cellsAlong")));
 }
 
 namespace {
@@ -47,7 +49,7 @@ GradedSide gradedSide(double length, double fine, double far, bool fineAtStart) 
     return grading;
   };
   // m0 cells growing by g from `fine` reach `far` with the next one.
-  const int m0 = std::max(1, static_cast<int>(std::ceil(std::log(far / fine) / std::log(g) - 1e-9)));
+  const int m0 = std::max(1, static_cast<int>(wholeCount(std::ceil(std::log(far / fine) / std::log(g) - 1e-9), "grading")));
   const double rest = length - grownLength(fine, g, m0);
   if (rest < 1.5 * far) {
     // Too short to reach `far` and stay there: one growing section, the fewest cells that
@@ -60,7 +62,7 @@ GradedSide gradedSide(double length, double fine, double far, bool fineAtStart) 
   }
   // m cells growing by r, then `uniform` cells of the next size fine r^m: the first cell is
   // `fine`, no neighbour differs by more than r <= g, and the far cells are about `far`.
-  const int uniform = static_cast<int>(std::lround(rest / far));
+  const int uniform = static_cast<int>(wholeCount(std::round(rest / far), "grading"));
   for (int m = m0;; ++m) {
     const auto total = [&](double x) { return grownLength(fine, x, m) + uniform * fine * std::pow(x, m); };
     if (total(g) < length) continue;
@@ -101,7 +103,7 @@ Polyline bentDivider(const Vec2& from, double heading, double radius, double yTo
   if (turn != 0.0 && radius > 0.0) {
     const double side = turn > 0.0 ? 1.0 : -1.0;
     const Vec2 centre = from + side * radius * Vec2(-std::sin(heading), std::cos(heading));
-    const auto chords = std::max<long>(8, static_cast<long>(std::ceil(radius * std::abs(turn) / maxSegment)));
+    const auto chords = std::max<long>(8, wholeCount(std::ceil(radius * std::abs(turn) / maxSegment), "bentDivider"));
     for (long k = 1; k <= chords; ++k) {
       const double psi = heading + turn * static_cast<double>(k) / static_cast<double>(chords);
       line.points.push_back(centre + side * radius * Vec2(std::sin(psi), -std::cos(psi)));

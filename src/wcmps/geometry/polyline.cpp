@@ -1,5 +1,7 @@
 #include "wcmps/geometry/polyline.hpp"
 
+#include "wcmps/geometry/whole_count.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,7 +33,7 @@ std::vector<Vec2> Polyline::resample(double spacing, double phase) const {
   std::vector<Vec2> out;
   if (points.empty() || spacing <= 0.0) return out;
   const double total = length();
-  const auto count = static_cast<long>(std::floor((total / spacing - phase) * (1.0 + 1e-9) + 1e-9));
+  const auto count = wholeCount(std::max(-1.0, std::floor((total / spacing - phase) * (1.0 + 1e-9) + 1e-9)), "Polyline::resample");
   if (count < 0) return out;
   out.reserve(static_cast<std::size_t>(count) + 1);
   std::size_t seg = 1;
