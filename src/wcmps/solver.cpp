@@ -23,6 +23,14 @@ PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
   return {c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity, c.volumeRelaxation};
 }
 
+WallExtension wallExtension(WallPressure w) {
+  switch (w) {
+    case WallPressure::Generalized: return WallExtension::Acceleration;
+    case WallPressure::Fitted: return WallExtension::Fit;
+    default: return WallExtension::Hydrostatic;
+  }
+}
+
 class PhaseTimer {
  public:
   PhaseTimer(double& total) : total_(total), start_(omp_get_wtime()) {}
@@ -89,7 +97,7 @@ void Solver::updateNeighbours() {
   listRadius_ = std::max(config_.reLaplacianMetres(), config_.reDensityMetres() + pairMargin());
   const double ratio = grid_.cellSize() / config_.spacing;
   neighbours_.build(particles_, grid_, listRadius_, static_cast<std::size_t>(std::numbers::pi * ratio * ratio) + 1,
-                    config_.wallPressure == WallPressure::Generalized);
+                    config_.pressure.dummyPressure);
 }
 
 double Solver::pairMargin() const {
@@ -138,7 +146,7 @@ void Solver::numberDensityAndPressure(double dt) {
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
   if (config_.wallPressure != WallPressure::Eos)
     extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative,
-                            config_.wallPressure == WallPressure::Generalized);
+                            wallExtension(config_.wallPressure));
   runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
 }
 

@@ -87,6 +87,7 @@ BumpReading settleOverBump(double radius, const std::string& mps, const char* la
 }
 
 const std::string kGeneralized = "scheme = \"generalized\"";
+const std::string kFitted = "scheme = \"generalized\"\nwall_pressure = \"fitted\"";
 
 }  // namespace
 
@@ -102,6 +103,11 @@ TEST(BumpTank, GeneralizedWallsSmallBump) {
 }
 TEST(BumpTank, GeneralizedWallsLargeBump) {
   const BumpReading r = settleOverBump(5.04 * kDl, kGeneralized, "generalized");
+  EXPECT_LT(std::abs(r.pressureError), 0.01);
+  expectNoGap(r);
+}
+TEST(BumpTank, FittedWallPressureSmallBump) {
+  const BumpReading r = settleOverBump(2.1 * kDl, kFitted, "fitted");
   EXPECT_LT(std::abs(r.pressureError), 0.01);
   expectNoGap(r);
 }

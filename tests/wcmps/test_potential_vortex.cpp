@@ -114,6 +114,7 @@ VortexReading turnFiveTimes(double inner, const std::string& mps, const char* la
 }
 
 const std::string kGeneralized = "scheme = \"generalized\"";
+const std::string kFitted = "scheme = \"generalized\"\nwall_pressure = \"fitted\"";
 
 // What the generalized walls keep (measured: circulation -0.8 / -3.7 / -3.6 % at R = 2.1 /
 // 5.04 / 10.5 dl, the first row 0.56-0.64 dl off the wall line) and how much more the dummy
@@ -147,3 +148,10 @@ TEST(PotentialVortex, InnerRadiusOfTheCrest) {
 }
 
 TEST(PotentialVortex, WideInnerRadius) { expectGeneralizedKeepsTheVortex(turnFiveTimes(5.0 * 2.1 * kDl, kGeneralized, "generalized")); }
+
+// The fitted wall pressure at the crest's radius (measured at 2.1 / 5.04 / 10.5 dl:
+// circulation -1.0 / -3.8 / -3.5 %, inner rows' head +8 / -18 / -20 % of u_R^2 / 2 against
+// the core's, as the generalized walls'; the first row 0.68 / 0.60 / 0.64 dl off the wall).
+TEST(PotentialVortex, FittedWallPressureAtTheCrestRadius) {
+  expectGeneralizedKeepsTheVortex(turnFiveTimes(2.4 * 2.1 * kDl, kFitted, "fitted"));
+}

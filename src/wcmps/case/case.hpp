@@ -42,8 +42,11 @@ enum class WallLayout { Geometry, BedLine };
 //    difference, p_w = sum_f (p_f + rho0 g.(r_w - r_f)) W_wf / sum_f W_wf (static walls,
 //    in the spirit of Adami, Hu & Adams 2012); 0 with no fluid neighbour.
 //  Generalized: the same extrapolation for every solid layer, the dummy particles too, all
-//    of which then enter the pressure gradient (Adami et al.'s generalized wall).
-enum class WallPressure { Eos, Extrapolated, Generalized };
+//    of which then enter the pressure gradient (Adami et al.'s generalized wall), each
+//    fluid neighbour's pressure carried by its own last pressure acceleration.
+//  Fitted: every solid layer too, from a linear fit to the fluid's pressures around it
+//    (physics/wall_pressure.hpp).
+enum class WallPressure { Eos, Extrapolated, Generalized, Fitted };
 
 // Negative pressure from the equation of state (20).
 //  Zero: clipped to zero everywhere (the paper's WC-MPS).

@@ -90,8 +90,8 @@ void readMps(TableReader t, CaseConfig& c) {
                         {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
   c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Generalized : kDefaults.wallPressure,
                           {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated},
-                           {"generalized", WallPressure::Generalized}});
-  c.pressure.dummyPressure = c.wallPressure == WallPressure::Generalized;
+                           {"generalized", WallPressure::Generalized}, {"fitted", WallPressure::Fitted}});
+  c.pressure.dummyPressure = c.wallPressure == WallPressure::Generalized || c.wallPressure == WallPressure::Fitted;
   c.pressure.form = choice(t, "pressure_gradient", paper ? PressureGradientForm::Symmetric : kDefaults.pressure.form,
                           {{"symmetric", PressureGradientForm::Symmetric},
                            {"min", PressureGradientForm::Minimum},
@@ -120,7 +120,7 @@ void readMps(TableReader t, CaseConfig& c) {
   // An EOS wall reads its own number density, which a continuity-carried fluid pressure
   // does not share: a wall particle beside the free surface would pull the water in.
   if (c.densityModel == DensityModel::Continuity && c.wallPressure == WallPressure::Eos)
-    t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\" or \"generalized\" (an EOS wall pressure reads its own number density)");
+    t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\", \"generalized\" or \"fitted\" (an EOS wall pressure reads its own number density)");
   c.shifting = choice(t, "shifting", kDefaults.shifting, {{"none", false}, {"fickian", true}});
   c.shiftingCoefficient = t.positive("shifting_coefficient", kDefaults.shiftingCoefficient);
   c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", kDefaults.shiftingVelocityCorrection);

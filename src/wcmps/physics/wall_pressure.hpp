@@ -18,6 +18,15 @@
 // next to it has, which pushes the bed rows off the crest and slows them (the ogee crest's
 // bottom row and its C, mpsCases/README.md "Generalized walls"). In still water a_f = -g and
 // both forms agree.
+// `wall_pressure = "fitted"` gives every solid layer the value at r_w of the linear fit
+// p0 + G.(r - r_w) to the fluid neighbours' pressures, weighted by W, its gradient held
+// towards the hydrostatic rho0 g as if by fluid spread a quarter spacing across it:
+//   minimise sum_f W (p0 + G.(r_f - r_w) - p_f)^2 + (sum_f W) l^2 |G - rho0 g|^2, l = dl/4.
+// Why: a_f holds the wall's own pressure of the step before (the wall acts on a_f, a_f on
+// the wall), a loop whose gain grows where the sheet is thin; the fit reads the gradient
+// from the fluid's pressures alone. Where the fluid spreads over several rows the data set
+// G (the crest's rho u^2 / R); where it is one row or a sliver at the deepest dummy layer,
+// the hydrostatic gradient does. Exact for any linear pressure field spread in 2D.
 #pragma once
 
 #include "wcmps/neighbour_list.hpp"
@@ -28,11 +37,16 @@
 
 namespace wcmps {
 
-// Overwrites p of every wall particle with the hydrostatic extension; with withDummies (the
-// generalized wall) of every wall and dummy particle with the fluid's own gradient (above;
-// the dummy particles' neighbour lists must then be built: NeighbourList::build). Tension
-// clipped to zero when clampNegative.
+enum class WallExtension {
+  Hydrostatic,   // wall particles only, carried by rho0 g
+  Acceleration,  // every solid layer, carried by each fluid neighbour's -rho0 a_f
+  Fit,           // every solid layer, the regularized linear fit
+};
+
+// Overwrites p of the solid particles as `extension` says (above; every layer but the
+// hydrostatic one needs the dummy particles' neighbour lists: NeighbourList::build).
+// Tension clipped to zero when clampNegative.
 void extrapolateWallPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                             const Vec2& gravity, bool clampNegative, bool withDummies = false);
+                             const Vec2& gravity, bool clampNegative, WallExtension extension);
 
 }  // namespace wcmps
