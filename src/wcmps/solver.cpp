@@ -18,6 +18,7 @@ namespace wcmps {
 
 namespace {
 constexpr long kWallCheckInterval = 20;  // steps between the through-the-wall checks
+constexpr double kMaxStepSpacings = 0.5;  // the most a particle may move in a step, in dl
 
 PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
   return {c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity, c.volumeRelaxation};
@@ -106,7 +107,7 @@ double Solver::pairMargin() const {
   // and by dl/2, the most correct() lets it move.
   const double a = std::max(flow_.acceleration, config_.gravity.norm());
   const double move = 2.0 * dt_.dt * (flow_.speed + dt_.dt * a);
-  return 2.0 * std::min(move, 0.5 * config_.spacing);
+  return 2.0 * std::min(move, kMaxStepSpacings * config_.spacing);
 }
 
 void Solver::predict() {
@@ -159,7 +160,7 @@ std::optional<Instability> Solver::correct() {
   const auto count = static_cast<long>(grid_.activeCount());
   const double dt = dt_.dt;
   const double maxSpeed = config_.eos.c0;
-  const double maxStep = 0.5 * config_.spacing;
+  const double maxStep = kMaxStepSpacings * config_.spacing;
   const Box box = config_.domain;
   Particles& ps = particles_;
   double accelerationMax = 0.0, speedMax = 0.0, moveMax = 0.0;
@@ -169,7 +170,7 @@ std::optional<Instability> Solver::correct() {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
     const double du = dt * scratch_.px[i], dv = dt * scratch_.py[i];
-    moveMax = std::max(moveMax, dt * (std::hypot(ps.u[i], ps.v[i]) + std::hypot(du, dv)));  // |u*| + |du|
+    moveMax = std::max(moveMax, dt * (std::sqrt(ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]) + std::sqrt(du * du + dv * dv)));  // |u*| + |du|
     ps.apx[i] = static_cast<float>(scratch_.px[i]);
     ps.apy[i] = static_cast<float>(scratch_.py[i]);
     ps.u[i] += du;  // (17): u^{t+1} = u* - dt/rho grad p
