@@ -43,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import (add_study_arguments, console_log, fmt, results_root, sets_from_args, sets_hash,
+from .common import (add_study_arguments, console_log, fmt, read_json, results_root, sets_from_args, sets_hash,
                      sets_tag, write_json, write_text)
 from .comparison import compare, hydraulics
 from . import executors
@@ -424,19 +424,30 @@ def area_fraction(frames, dl, bed, x0=0.0, half_width=None, bed_offset=0.0):
     return float(np.mean(fr_vals)) if fr_vals else math.nan
 
 
-def volume_surface(frames, dl, bed, x0, half_width=None):
-    """The surface the water's volume gives at a gauge: per frame the bed under the strip
-    |x - x0| < half_width (default 2 Δl) plus N Δl² of its fluid particles over the strip's
-    width; the mean over frames. Where the column is water from the bed up (the pool), it
-    does not depend on where one puts the top particle's surface, which the gauge's
-    top particle + Δl/2 does: a top row packed closer than Δl reads low there."""
-    hw = 2.0 * dl if half_width is None else half_width
-    yb = strip_bed(bed, x0, hw)
+def volume_surface(frames, dl, bed, x0, half_width, c0=None, rho0=1000.0):
+    """The surface the water's volume gives at a gauge: per frame the bed plus the water's
+    volume per unit width, both under the triangular window w = max(0, 1 - |x - x0| / hw)
+    (∫w dx = hw), each particle's volume Δl² / (1 + p / (ρ₀c₀²)) (its compressed volume,
+    the equation of state to first order; Δl² without c0); the mean over frames. Where the
+    column is water from the bed up (the pool), it does not depend on where one puts the
+    top particle's surface, which the gauge's top particle + Δl/2 does: a top row packed
+    closer than Δl reads low there. Why the window and the volumes: a hard-edged strip a
+    few Δl wide counts whole columns of a lattice in or out as they drift across its edges
+    (frame to frame ±2 % of a deep pool's particles: ±6 mm on ogee60's 0.43 m), and Δl²
+    a particle counts the pool's compression (gD/2c₀² of its depth D: +1 mm there) as
+    surface."""
+    hw = half_width
+    xs = np.linspace(x0 - hw, x0 + hw, 81)
+    ws = np.maximum(0.0, 1.0 - np.abs(xs - x0) / hw)
+    yb = float(np.sum(ws * bed(xs)) / np.sum(ws))
     vals = []
     for _, fr in frames:
-        sel = strip_fluid(fr, x0, hw)
-        if sel.any():
-            vals.append(yb + sel.sum() * dl * dl / (2.0 * hw))
+        fl = fr["kind"] == 0
+        w = np.maximum(0.0, 1.0 - np.abs(fr["x"][fl] - x0) / hw)
+        if not (w > 0).any():
+            continue
+        vol = dl * dl if not c0 else dl * dl / (1.0 + fr["p"][fl] / (rho0 * c0 * c0))
+        vals.append(yb + float(np.sum(w * vol)) / hw)
     return float(np.mean(vals)) if vals else math.nan
 
 
@@ -579,7 +590,10 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
                             "samples": n, "ideal_ms": ideal, "H_e_m": he,
                             "ratio": speed / ideal if ideal else math.nan}
         hx = head["x_m"]
-        res["head_volume"] = gauge_metrics(volume_surface(frames, dl, bed, hx), hx, q, bed, hd)
+        # The window: 8 Δl each side (a few columns' drift averages out), within H_d of
+        # the gauge, where the approach surface is still flat.
+        c0 = (read_json(Path(out_dir) / "summary.json") or {}).get("c0")
+        res["head_volume"] = gauge_metrics(volume_surface(frames, dl, bed, hx, min(8.0 * dl, hd), c0), hx, q, bed, hd)
         res["area_fraction"] = area_fraction(frames, dl, bed)
         res["area_fraction_bed_half"] = area_fraction(frames, dl, bed, bed_offset=0.5 * dl)
         res["frames"] = len(frames)
@@ -790,8 +804,9 @@ def render(entries, meta):
               "no bulking (in brackets: from bed + Δl/2, the paper layout's first fluid cell "
               "edge). C line: C from the comparison tool's surface line over x_head ± H_d/4 (the "
               "study's hyd.discharge_coefficient). η vol, C vol: the same at the head gauge from the "
-              "surface the water's volume gives (bed + N Δl² over a 4 Δl strip, each particle a "
-              "Δl × Δl cell; for the paper layout add Δl/2), which does not depend on where the top "
+              "surface the water's volume gives (bed + the water's volume per unit width under a "
+              "triangular window of half-width min(8 Δl, H_d), each particle Δl² / (1 + p/ρ₀c₀²), its "
+              "compressed volume; for the paper layout add Δl/2), which does not depend on where the top "
               "particle's surface is drawn; C vol err against the WES C at its own H_e/H_d. Nappe: RMSE "
               "of the time-mean surface against the lines' reference (USACE upper nappe, H/H_d = 1).", "",
               *_head(["scene", "Δl [m]", "gauge", "x [m]", "η [m]", "H_e [m]", "H_e/H_d", "C", "C WES",

@@ -215,17 +215,28 @@ class Ogee(unittest.TestCase):
     def test_volume_surface(self):
         b = acc.Bed([[-1, -0.075], [1, -0.075]])
         dl = self.dl
+        hw = 8 * dl
         xs = (np.arange(-10, 10) + 0.5) * dl - 0.125
         # ten full rows from the bed: the volume's surface is bed + 10 Δl, as the top particle's
         X, K = np.meshgrid(xs, np.arange(10))
         Y = -0.075 + (K + 0.5) * dl
         fr = frame(X.ravel(), Y.ravel())
-        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125), -0.075 + 10 * dl)
+        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl)
+        # the lattice drifted by 0.3 Δl: the window still reads 10 Δl (a 4 Δl hard strip
+        # would count whole columns in or out)
+        fr = frame(X.ravel() + 0.3 * dl, Y.ravel())
+        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl,
+                               delta=0.01 * dl)
+        # compressed by 1 % (p = 0.01 ρ₀c₀²): the water's volume, and its surface, 1 % lower
+        c0 = 20.0
+        fr = frame(X.ravel(), Y.ravel())
+        fr["p"] = np.full(X.size, 0.01 * 1000.0 * c0 * c0)
+        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw, c0), -0.075 + 10 * dl / 1.01)
         # the top row packed to 0.8 Δl over the one below: the top particle + Δl/2 reads 0.2 Δl
         # low, the volume does not
         Y = np.where(K == 9, Y - 0.2 * dl, Y)
         fr = frame(X.ravel(), Y.ravel())
-        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125), -0.075 + 10 * dl)
+        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl)
         self.assertAlmostEqual(acc.free_surface(fr, dl, -0.125 - 2 * dl, -0.125 + 2 * dl),
                                -0.075 + 9.8 * dl)
 
