@@ -86,15 +86,17 @@ BumpReading settleOverBump(double radius, const std::string& mps, const char* la
   return r;
 }
 
-const std::string kGeneralized = "scheme = \"generalized\"";
-const std::string kFitted = "scheme = \"generalized\"\nwall_pressure = \"fitted\"";
+// The generalized walls with each fluid neighbour's pressure acceleration carrying its
+// pressure into the solid, and the preset itself, whose walls take the fitted extension.
+const std::string kGeneralized = "scheme = \"generalized\"\nwall_pressure = \"generalized\"";
+const std::string kFitted = "scheme = \"generalized\"";
 
 }  // namespace
 
 // The first row sits dl/2 from the bed in the geometry layout, both wall models: no gap.
 void expectNoGap(const BumpReading& r) { EXPECT_NEAR(r.firstRowGap, 0.5, 0.1) << "first row off the bump, in dl"; }
 
-// Generalized walls (scheme = "generalized"): the rows next to the curved bed carry the
+// Generalized walls (wall_pressure = "generalized"): the rows next to the curved bed carry the
 // hydrostatic pressure within 1 % (measured -0.85 % at R = 2.1 dl, -0.42 % at 5.04 dl).
 TEST(BumpTank, GeneralizedWallsSmallBump) {
   const BumpReading r = settleOverBump(2.1 * kDl, kGeneralized, "generalized");

@@ -113,8 +113,10 @@ VortexReading turnFiveTimes(double inner, const std::string& mps, const char* la
   return v;
 }
 
-const std::string kGeneralized = "scheme = \"generalized\"";
-const std::string kFitted = "scheme = \"generalized\"\nwall_pressure = \"fitted\"";
+// The generalized walls with each fluid neighbour's pressure acceleration carrying its
+// pressure into the solid, and the preset itself, whose walls take the fitted extension.
+const std::string kGeneralized = "scheme = \"generalized\"\nwall_pressure = \"generalized\"";
+const std::string kFitted = "scheme = \"generalized\"";
 
 // What the generalized walls keep (measured: circulation -0.8 / -3.7 / -3.6 % at R = 2.1 /
 // 5.04 / 10.5 dl, the first row 0.56-0.64 dl off the wall line) and how much more the dummy

@@ -65,7 +65,8 @@ enum class DensityModel { Summation, Continuity };
 // of the keys above and below.
 //  Generalized: the pressure evolved by the continuity equation with its own diffusion and
 //    relaxed to the volume where the kernel is full, generalized walls (every solid layer
-//    carries the fluid's extrapolated pressure), tension kept to a floor, and the Wendland
+//    carries the fluid's pressure, extended by a linear fit: WallPressure::Fitted), tension
+//    kept to a floor, and the Wendland
 //    weight over 3.5 dl for every sum (mpsCases/README.md, the [mps] table).
 enum class Scheme { Default, Paper, Generalized };
 

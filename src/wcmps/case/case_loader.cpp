@@ -88,7 +88,7 @@ void readMps(TableReader t, CaseConfig& c) {
   const bool paper = c.scheme == Scheme::Paper;
   c.wallLayout = choice(t, "wall_layout", paper ? WallLayout::BedLine : kDefaults.wallLayout,
                         {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
-  c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Generalized : kDefaults.wallPressure,
+  c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Fitted : kDefaults.wallPressure,
                           {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated},
                            {"generalized", WallPressure::Generalized}, {"fitted", WallPressure::Fitted}});
   c.pressure.dummyPressure = c.wallPressure == WallPressure::Generalized || c.wallPressure == WallPressure::Fitted;
