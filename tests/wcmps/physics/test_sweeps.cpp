@@ -194,10 +194,9 @@ TEST(Sweeps, FittedWallPressureReadsTheFluidsGradient) {
   for (const WallExtension e : {WallExtension::Fit, WallExtension::Hydrostatic}) {
     for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = s.ps.isFluid(i) ? field(s.ps.x[i], s.ps.y[i]) : -1.0;
     extrapolateWallPressure(s.ps, s.list, s.k, rho0, Vec2(0.0, -g), false, e);
+    double& error = e == WallExtension::Fit ? fitError : hydrostaticError;
     for (std::size_t i = 0; i < s.ps.size(); ++i)
-      if (covered(i) && s.ps.kind[i] == Kind::Wall)
-        (e == WallExtension::Fit ? fitError : hydrostaticError) =
-            std::max(e == WallExtension::Fit ? fitError : hydrostaticError, std::abs(s.ps.p[i] - field(s.ps.x[i], s.ps.y[i])));
+      if (covered(i) && s.ps.kind[i] == Kind::Wall) error = std::max(error, std::abs(s.ps.p[i] - field(s.ps.x[i], s.ps.y[i])));
   }
   // What remains is the hold towards rho0 g (l^2 against the rows' spread across the wall).
   EXPECT_LT(fitError, hydrostaticError / 3.0) << "hydrostatic extension's error " << hydrostaticError;
