@@ -22,6 +22,17 @@ TEST(EquationOfState, TaitWithGammaSeven) {
   EXPECT_NEAR(eos.pressure(1.0001, 1.0), 1000.0 * 400.0 * 1e-4, 0.01 * 1000.0 * 400.0 * 1e-4);
 }
 
+TEST(EquationOfState, TensionFloorLimitsThePressure) {
+  EquationOfState eos;
+  eos.clampNegative = false;
+  eos.tensionFloor = 150.0;
+  EXPECT_DOUBLE_EQ(eos.pressure(0.9, 1.0), -150.0);
+  EXPECT_NEAR(eos.pressure(1.0 - 1e-6, 1.0), -eos.stiffness() * 7e-6, 1e-3);
+  EXPECT_GT(eos.pressure(1.01, 1.0), 0.0);
+  eos.clampNegative = true;
+  EXPECT_EQ(eos.pressure(0.9, 1.0), 0.0);
+}
+
 TEST(FreeSurface, BetaThreshold) {
   EXPECT_TRUE(isFreeSurface(0.97, 1.0, 0.97));
   EXPECT_FALSE(isFreeSurface(0.971, 1.0, 0.97));

@@ -25,14 +25,3 @@ TEST(SurfaceTensionClip, TensionIsClippedOnlyNearTheSurface) {
   for (double p : s.ps.p) kept += p < 0.0;
   EXPECT_GT(kept, 20);  // the interior keeps its tension
 }
-
-TEST(FreeSurface, TensionFloorLimitsTheEquationOfState) {
-  EquationOfState eos;
-  eos.clampNegative = false;
-  eos.tensionFloor = 150.0;
-  EXPECT_DOUBLE_EQ(eos.pressure(0.9, 1.0), -150.0);
-  EXPECT_NEAR(eos.pressure(1.0 - 1e-6, 1.0), -eos.stiffness() * 7e-6, 1e-3);
-  EXPECT_GT(eos.pressure(1.01, 1.0), 0.0);
-  eos.clampNegative = true;
-  EXPECT_EQ(eos.pressure(0.9, 1.0), 0.0);
-}
