@@ -451,6 +451,19 @@ def volume_surface(frames, dl, bed, x0, half_width, c0=None, rho0=1000.0):
     return float(np.mean(vals)) if vals else math.nan
 
 
+def volume_head(scene, out_dir, frames, dl, bed, x):
+    """gauge_metrics of an ogee run at the gauge x from the water's volume (volume_surface)
+    over the frames: the window 8 Δl each side (a few columns' drift averages out), within
+    H_d of the gauge, where the approach surface is still flat; c0 from the run's
+    summary.json. None without frames."""
+    if not frames:
+        return None
+    hd = scene.bed["design_head"]
+    c0 = (read_json(Path(out_dir) / "summary.json") or {}).get("c0")
+    eta = volume_surface(frames, dl, bed, x, min(8.0 * dl, hd), c0)
+    return gauge_metrics(eta, x, scene.discharge, bed, hd)
+
+
 def critical_flow_depth(q, hump_height, g=G):
     """Upstream depth of subcritical flow over a hump with critical depth at its top:
     y + q²/(2g y²) = hump_height + 1.5 y_c, y_c = (q²/g)^(1/3), the subcritical root."""
@@ -589,11 +602,7 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
         res["crest_row"] = {"speed_ms": speed, "y_m": y_row, "height_above_bed_m": h_row,
                             "samples": n, "ideal_ms": ideal, "H_e_m": he,
                             "ratio": speed / ideal if ideal else math.nan}
-        hx = head["x_m"]
-        # The window: 8 Δl each side (a few columns' drift averages out), within H_d of
-        # the gauge, where the approach surface is still flat.
-        c0 = (read_json(Path(out_dir) / "summary.json") or {}).get("c0")
-        res["head_volume"] = gauge_metrics(volume_surface(frames, dl, bed, hx, min(8.0 * dl, hd), c0), hx, q, bed, hd)
+        res["head_volume"] = volume_head(scene, out_dir, frames, dl, bed, head["x_m"])
         res["area_fraction"] = area_fraction(frames, dl, bed)
         res["area_fraction_bed_half"] = area_fraction(frames, dl, bed, bed_offset=0.5 * dl)
         res["frames"] = len(frames)
@@ -845,7 +854,7 @@ def render(entries, meta):
                         unit="m^0.5/s", note=f"WES {WES_CURVE}")
             hv = m.get("head_volume")
             if hv and finite_(hv.get("C")):
-                put(e, "ogee.head.eta_volume", hv["eta_m"], unit="m", note="bed + N dl^2 / width")
+                put(e, "ogee.head.eta_volume", hv["eta_m"], unit="m", note="bed + the water's volume per width under the gauge's window")
                 put(e, "ogee.head.C_volume", hv["C"], reference=hv["C_wes"], error_pct=hv["C_error_pct"],
                     unit="m^0.5/s", note=f"from the volume surface; WES {WES_CURVE}")
             if m:

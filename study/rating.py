@@ -13,7 +13,8 @@ only, as in scripts/study; the interFoam runs are the default study's.
 Each run is read as the accuracy battery reads an ogee (study/accuracy.py):
   WC-MPS     η the time mean of probes.csv head.eta over the case's [averaging] window
              (accuracy.ogee_gauges), H_e = η + U²/2g with U = q/(η − y_bed) on the bed of
-             `wcmps geometry`, C = q/H_e^1.5 (accuracy.gauge_metrics)
+             `wcmps geometry`, C = q/H_e^1.5 (accuracy.gauge_metrics); and "C vol", η from
+             the water's volume at the gauge over the window's frames (accuracy.volume_head)
   interFoam  η from the comparison tool's surface line over x_head ± H_d/4, the study's
              hyd.head_m (accuracy.nappe_scores with method="vof"; comparison.hydraulics),
              then H_e and C by accuracy.gauge_metrics at the head gauge, the same formulas
@@ -36,8 +37,8 @@ from pathlib import Path
 
 from . import accuracy, executors
 from .accuracy import (estimated_cpu_s as mps_estimated_cpu_s, gauge_metrics, head_gauge,
-                       nappe_scores, ogee_gauges, run_name, scene_bed, variant_name,
-                       wes_coefficient, window_of)
+                       load_frames, nappe_scores, ogee_gauges, run_name, scene_bed, variant_name,
+                       volume_head, wes_coefficient, window_of)
 from .cache import cached
 from .common import console_log, fmt, parse_sets, results_root, write_json, write_text
 from .report import METHOD_LABEL, METHOD_STYLE, markdown_table, pyplot
@@ -151,14 +152,18 @@ def line_head(scene, hyd, bed):
     return gauge_metrics(eta, x, scene.discharge, bed, scene.bed["design_head"])
 
 
-def read_point(scene, rec, window, bed, hyd):
+def read_point(scene, rec, window, bed, hyd, frames=()):
     """The rating point of one finished run record, given its surface line's checks `hyd`
-    (accuracy.nappe_scores' hyd: head_m, discharge_coefficient) and the scene's bed:
-    {'head' (gauge_metrics at the head gauge), 'head_from', 'C_line', 'window_s'}."""
+    (accuracy.nappe_scores' hyd: head_m, discharge_coefficient), the scene's bed and, for
+    WC-MPS, the particle frames of the window: {'head' (gauge_metrics at the head gauge),
+    'head_from', 'head_volume' (WC-MPS: gauge_metrics from the water's volume there, as the
+    battery's C vol; None without frames), 'C_line', 'window_s'}."""
     out = {"window_s": list(window), "C_line": (hyd or {}).get("discharge_coefficient")}
     if rec["method"] == "mps":
         out["head"] = head_gauge(ogee_gauges(scene, rec["output"], window, bed))
         out["head_from"] = "probes.csv head.eta"
+        out["head_volume"] = volume_head(scene, rec["output"], list(frames), rec["spacing_m"], bed,
+                                         out["head"]["x_m"])
     else:
         out["head"] = line_head(scene, hyd, bed)
         out["head_from"] = "surface line at the head gauge"
@@ -172,7 +177,8 @@ def measure(scene, rec, ctx, results, log=print):
     win = window_of(scene, "ogee", rec)
     bed = scene_bed(scene, ctx.wcmps, rec["spacing_m"])
     line = nappe_scores(scene, rec, ctx, Path(results), win, log, method=rec["method"])
-    out = read_point(scene, rec, win, bed, line.get("hyd"))
+    frames = load_frames(rec["output"], win) if rec["method"] == "mps" else ()
+    out = read_point(scene, rec, win, bed, line.get("hyd"), frames)
     if line.get("compare_error"):
         out["compare_error"] = line["compare_error"]
     return out
@@ -181,11 +187,15 @@ def measure(scene, rec, ctx, results, log=print):
 def point_row(plan_row, scene, rec=None, point=None, error=None):
     """One row of the table: the plan's, the run's cost and status, the measured point."""
     head = (point or {}).get("head") or {}
+    volume = (point or {}).get("head_volume") or {}
     r = {"scene": plan_row["scene"], "method": plan_row["method"], "level": plan_row["level"],
          "spacing_m": scene.spacing_at(plan_row["level"]), "H_over_H_d_nominal": plan_row["ratio"],
          "q_m2s": scene.discharge, "eta_m": head.get("eta_m"), "H_e_m": head.get("H_e_m"),
          "H_e_over_H_d": head.get("H_e_over_H_d"), "C": head.get("C"), "C_wes": head.get("C_wes"),
-         "C_error_pct": head.get("C_error_pct"), "C_line": (point or {}).get("C_line"),
+         "C_error_pct": head.get("C_error_pct"), "eta_volume_m": volume.get("eta_m"),
+         "H_e_volume_over_H_d": volume.get("H_e_over_H_d"), "C_volume": volume.get("C"),
+         "C_volume_error_pct": volume.get("C_error_pct"),
+         "C_line": (point or {}).get("C_line"),
          "head_from": (point or {}).get("head_from"), "est_cpu_s": plan_row["est_cpu_s"],
          "cpu_s": None, "wall_s": None, "status": None, "note": plan_row["note"], "run": None,
          "reused": None}
@@ -238,7 +248,8 @@ def run_rating(ogee, levels, methods, sets, variant, jobs=1, results=None, log=p
 # --- the table and the figure -----------------------------------------------------------------
 
 CSV_COLUMNS = ["scene", "method", "level", "spacing_m", "H_over_H_d_nominal", "q_m2s", "eta_m",
-               "H_e_m", "H_e_over_H_d", "C", "C_wes", "C_error_pct", "C_line", "head_from",
+               "H_e_m", "H_e_over_H_d", "C", "C_wes", "C_error_pct", "eta_volume_m",
+               "H_e_volume_over_H_d", "C_volume", "C_volume_error_pct", "C_line", "head_from",
                "cpu_s", "wall_s", "est_cpu_s", "status", "reused", "run", "note"]
 
 
@@ -258,6 +269,8 @@ def render(table, meta):
          "[averaging] window, read as the accuracy battery reads an ogee: WC-MPS's η from "
          "probes.csv head.eta, interFoam's from the comparison tool's surface line over "
          "x_head ± H_d/4. C WES = 2.20 (H_e/H_d)^0.12 at the H_e/H_d measured; err = C/C WES − 1. "
+         "C vol (WC-MPS): η from the water's volume at the gauge, as the battery's C vol "
+         "(study/accuracy.py volume_surface), err vol against WES at its own H_e/H_d. "
          "C line: the surface line's C for both methods (the study's hyd.discharge_coefficient).", "",
          "![C against H_e/H_d](rating.png)", ""]
     body = []
@@ -265,10 +278,11 @@ def render(table, meta):
         body.append([r["scene"], METHOD_LABEL[r["method"]], r["level"], fmt(r["spacing_m"]),
                      fmt(r["H_over_H_d_nominal"]), fmt(r["q_m2s"], 4), fmt(r["eta_m"], 4),
                      fmt(r["H_e_over_H_d"]), fmt(r["C"]), fmt(r["C_wes"]), _pct(r["C_error_pct"]),
-                     fmt(r["C_line"]), fmt(r["cpu_s"]),
+                     fmt(r["C_volume"]), _pct(r["C_volume_error_pct"]), fmt(r["C_line"]), fmt(r["cpu_s"]),
                      (r["note"] or r["status"] or "") + (" (reused)" if r.get("reused") else "")])
     L += [markdown_table(["scene", "method", "level", "Δl or h [m]", "H/H_d (scene)", "q [m²/s]",
-                          "η [m]", "H_e/H_d", "C", "C WES", "err [%]", "C line", "CPU [s]", "status"],
+                          "η [m]", "H_e/H_d", "C", "C WES", "err [%]", "C vol", "err vol [%]", "C line",
+                          "CPU [s]", "status"],
                          body), ""]
     return "\n".join(L)
 
@@ -283,11 +297,15 @@ def write_table_csv(path, table):
     write_text(path, buf.getvalue())
 
 
-def series(table):
-    """{(method, level): [(H_e/H_d, C)]} of the rows with a measured point, by head."""
+def series(table, reading="top"):
+    """{(method, level): [(H_e/H_d, C)]} of the rows with a measured point, by head; reading
+    "volume": WC-MPS's rows read from the water's volume (their own H_e/H_d and C)."""
     out = {}
     for r in table:
-        x, c = r.get("H_e_over_H_d"), r.get("C")
+        if reading == "volume":
+            x, c = r.get("H_e_volume_over_H_d"), r.get("C_volume")
+        else:
+            x, c = r.get("H_e_over_H_d"), r.get("C")
         if x is not None and c is not None and math.isfinite(x) and math.isfinite(c):
             out.setdefault((r["method"], r["level"]), []).append((x, c))
     return {k: sorted(v) for k, v in out.items()}
@@ -317,6 +335,10 @@ def plot(path, table, meta):
                 markerfacecolor="white" if method == "vof" else style["color"],
                 label=f"{METHOD_LABEL[method]}, {level} "
                       + (rf"($\Delta l$ = {1000 * spacing:g} mm)" if method == "mps" else f"(h = {1000 * spacing:g} mm)"))
+    for (method, level), v in series(table, "volume").items():
+        ax.plot([p[0] for p in v], [p[1] for p in v], color=METHOD_STYLE[method]["color"], lw=0.8, ls=":",
+                marker=LEVEL_MARKER.get(level, "o"), ms=4, markerfacecolor="none",
+                label=f"{METHOD_LABEL[method]}, {level}, η from the volume")
     ax.set_xlim(lo, hi)
     ax.set_xlabel(r"$H_e/H_d$")
     ax.set_ylabel(r"$C = q/H_e^{1.5}$ [m$^{0.5}$/s]")

@@ -13,6 +13,8 @@ import tomllib
 import unittest
 from unittest import mock
 
+import numpy as np
+
 from helpers import TempDir
 from study import accuracy as acc
 from study import rating
@@ -212,6 +214,30 @@ class Reading(TempDir, unittest.TestCase):
         # exactly the battery's reading of the same folder
         self.assertEqual(h, acc.ogee_gauges(s, rec["output"], win, flat_bed(s))["head"])
         self.assertEqual(p["C_line"], 1.9)          # the surface line's, beside it
+        self.assertIsNone(p["head_volume"])         # no frames: no volume reading
+
+    def test_mps_is_read_from_the_volume_too(self):
+        # a still lattice of N rows over the pool's floor around the gauge, at p = 0: the
+        # window's volume per width is N dl exactly (the lattice symmetric about the gauge)
+        s = load_scene("ogee45_H050")
+        rec = fake_mps_run(self.tmp / "run", s, 0.0262)
+        win = acc.window_of(s, "ogee", rec)
+        dl, hp, rows = s.spacing, s.bed["weir_height"], 20
+        x0 = s.gauges["head"]
+        xs, ys = np.meshgrid(x0 + dl * np.arange(-12, 13), -hp + dl * (np.arange(rows) + 0.5))
+        n = xs.size
+        frame = {"x": xs.ravel(), "y": ys.ravel(), "kind": np.zeros(n, dtype=int),
+                 "u": np.zeros(n), "v": np.zeros(n), "p": np.zeros(n)}
+        p = rating.read_point(s, rec, win, flat_bed(s), {}, [(2.5, frame), (2.6, frame)])
+        v = p["head_volume"]
+        self.assertAlmostEqual(v["eta_m"], -hp + rows * dl, places=12)
+        self.assertAlmostEqual(v["C"], acc.gauge_metrics(-hp + rows * dl, x0, s.discharge, flat_bed(s), 0.05)["C"],
+                               places=9)
+        row = rating.point_row({"scene": s.name, "ratio": 0.5, "method": "mps", "level": "medium",
+                                "note": "", "est_cpu_s": 30.0}, s, rec, p)
+        self.assertEqual((row["C_volume"], row["C_volume_error_pct"], row["H_e_volume_over_H_d"]),
+                         (v["C"], v["C_error_pct"], v["H_e_over_H_d"]))
+        self.assertEqual(rating.series([row], "volume"), {("mps", "medium"): [(v["H_e_over_H_d"], v["C"])]})
 
     def test_vof_is_read_on_the_surface_line_with_the_same_formulas(self):
         s = load_scene("ogee60_H133")
