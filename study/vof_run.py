@@ -14,14 +14,15 @@ from .spec import foam_generated
 
 
 def copy_foam_case(src, dst):
-    """Copy a foam case without anything an earlier run left in it."""
+    """Copy a foam case without anything an earlier run left in it, its links into
+    foamCases/common (the shared dictionaries) copied as the files they point to."""
     src = Path(src)
 
     def ignore(folder, names):
         rel = Path(folder).relative_to(src).as_posix()
         return [n for n in names if foam_generated(n if rel == "." else f"{rel}/{n}")]
 
-    shutil.copytree(src, dst, ignore=ignore, symlinks=True)
+    shutil.copytree(src, dst, ignore=ignore, symlinks=False)
 
 
 def apply_foam_sets(case, sets):

@@ -29,7 +29,7 @@ needFoam() {
 copyCase() {   # copyCase CASE -> prints the copy's folder
     local tmp
     tmp=$(mktemp -d "${TMPDIR:-/tmp}/foamtest.XXXXXX")
-    cp -r "$foam/tools" "$foam/$1" "$tmp/"
+    cp -rL "$foam/tools" "$foam/$1" "$tmp/"
     (cd "$tmp/$1" && ./Allclean)
     echo "$tmp"
 }
