@@ -210,7 +210,9 @@ std::optional<Instability> Solver::correct() {
 
 void Solver::shift() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Shifting)]);
-  const ShiftingSettings settings{config_.shiftingCoefficient, config_.flowSpeedScale(), config_.shiftingVelocityCorrection};
+  const double carried = config_.densityModel == DensityModel::Continuity ? config_.density : 0.0;
+  const ShiftingSettings settings{config_.shiftingCoefficient, config_.flowSpeedScale(), config_.shiftingVelocityCorrection,
+                                  carried};
   shiftParticles(particles_, neighbours_, constants_, settings, dt_.dt, scratch_);
 }
 

@@ -77,10 +77,12 @@ void shiftParticles(Particles& ps, const NeighbourList& list, const OperatorCons
       scratch.shiftV[i] = sx * vx + sy * vy;
     }
   }
+  const double rho0 = settings.pressureDensity;
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
+    if (rho0 > 0.0) ps.p[i] -= rho0 * (scratch.shiftX[i] * ps.apx[i] + scratch.shiftY[i] * ps.apy[i]);
     ps.x[i] += scratch.shiftX[i];
     ps.y[i] += scratch.shiftY[i];
     ps.u[i] += scratch.shiftU[i];

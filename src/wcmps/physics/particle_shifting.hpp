@@ -28,10 +28,16 @@ struct ShiftingSettings {
   double coefficient = 2.0;  // A
   double speed = 0.0;        // U, m/s: the case's largest flow speed
   bool correctVelocity = true;  // u += (delta r . grad) u
+  // > 0 (rho0): the pressure is a carried field (`density = "continuity"`) and moves with
+  // the particle, p += delta r . grad p with grad p = -rho0 a_p (Particles::apx, apy, the
+  // step's pressure acceleration). Without it a shifted particle keeps the pressure of
+  // where it was: across the hydrostatic gradient the pool's pressure and its arrangement
+  // drift apart. 0: the pressure is read from n anew each step (summation), nothing to carry.
+  double pressureDensity = 0.0;
 };
 
 // Moves fluid particles by their shift, and their velocity with them when
-// correctVelocity.
+// correctVelocity, their pressure when pressureDensity > 0.
 void shiftParticles(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                     const ShiftingSettings& settings, double dt, Scratch& scratch);
 

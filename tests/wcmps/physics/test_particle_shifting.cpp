@@ -1,6 +1,6 @@
 // Particle shifting (physics/particle_shifting.hpp): none on a perfect lattice, a
 // jittered lattice made more uniform, no shift across the free surface, and the
-// velocity carried exactly for a linear velocity field.
+// velocity and a carried (continuity) pressure moved with the particle exactly for linear fields.
 #include "wcmps/physics/particle_shifting.hpp"
 #include "wcmps/physics/pressure_term.hpp"
 
@@ -103,4 +103,35 @@ TEST(ParticleShifting, CarriesALinearVelocityFieldExactly) {
     ++moved;
   }
   EXPECT_GT(moved, 100);
+}
+
+TEST(ParticleShifting, CarriesAnEvolvedPressureWithItsGradient) {
+  // p = rho0 g (S - y) with the pressure acceleration of still water, a_p = -g: a carried
+  // (continuity) pressure stays hydrostatic at the particle's new height; a pressure read
+  // from n (pressureDensity 0) is left for the next step's equation of state to set.
+  const double rho0 = 1000.0, g = 9.81, surface = 0.3;
+  for (const double carried : {rho0, 0.0}) {
+    test::Scene s = test::makeScene(16, 16, 0.2, false);
+    numberDensity(s);
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      s.ps.p[i] = rho0 * g * (surface - s.ps.y[i]);
+      s.ps.apx[i] = 0.0f;
+      s.ps.apy[i] = static_cast<float>(g);  // -(1/rho0) grad p balances gravity
+    }
+    const std::vector<double> before = s.ps.p;
+    ShiftingSettings settings = kShifting;
+    settings.pressureDensity = carried;
+    shiftParticles(s.ps, s.list, s.k, settings, 2e-3, s.scratch);
+    int moved = 0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      if (!s.ps.isFluid(i) || s.scratch.shiftY[i] == 0.0) continue;
+      if (carried > 0.0) {
+        EXPECT_NEAR(s.ps.p[i], rho0 * g * (surface - s.ps.y[i]), 1e-5) << "particle " << i;
+      } else {
+        EXPECT_EQ(s.ps.p[i], before[i]);
+      }
+      ++moved;
+    }
+    EXPECT_GT(moved, 100);
+  }
 }
