@@ -21,7 +21,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from .accuracy import frames_in, read_vtp
+from .run_files import frames_in, read_vtp
 from .scenes import G, RHO
 
 FLUID = 0

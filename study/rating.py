@@ -12,13 +12,13 @@ only, as in scripts/study; the interFoam runs are the default study's.
 
 Each run is read as the accuracy battery reads an ogee (study/accuracy.py):
   WC-MPS     η the time mean of probes.csv head.eta over the case's [averaging] window
-             (accuracy.ogee_gauges), H_e = η + U²/2g with U = q/(η − y_bed) on the bed of
-             `wcmps geometry`, C = q/H_e^1.5 (accuracy.gauge_metrics); and "C vol", η from
-             the water's volume at the gauge over the window's frames (accuracy.volume_head)
+             (metrics.ogee_gauges), H_e = η + U²/2g with U = q/(η − y_bed) on the bed of
+             `wcmps geometry`, C = q/H_e^1.5 (metrics.gauge_metrics); and "C vol", η from
+             the water's volume at the gauge over the window's frames (metrics.volume_head)
   interFoam  η from the comparison tool's surface line over x_head ± H_d/4, the study's
              hyd.head_m (accuracy.nappe_scores with method="vof"; comparison.hydraulics),
-             then H_e and C by accuracy.gauge_metrics at the head gauge, the same formulas
-and C against the WES C = 2.20 (H_e/H_d)^0.12 at the head measured (accuracy.wes_coefficient).
+             then H_e and C by metrics.gauge_metrics at the head gauge, the same formulas
+and C against the WES C = 2.20 (H_e/H_d)^0.12 at the head measured (scenes.wes_coefficient).
 "C line" is the surface line's C for both methods (the battery's and the study's
 hyd.discharge_coefficient), so the two methods can also be compared on one reading.
 
@@ -36,14 +36,15 @@ import time
 from pathlib import Path
 
 from . import accuracy, executors
-from .accuracy import (estimated_cpu_s as mps_estimated_cpu_s, gauge_metrics, head_gauge,
-                       load_frames, nappe_scores, ogee_gauges, run_name, scene_bed, variant_name,
-                       volume_head, wes_coefficient, window_of)
+from .accuracy import estimated_cpu_s as mps_estimated_cpu_s, nappe_scores, run_name, variant_name, window_of
+from .bed import scene_bed
+from .metrics import gauge_metrics, head_gauge, ogee_gauges, volume_head
+from .run_files import load_frames
 from .cache import cached
 from .common import console_log, fmt, parse_sets, results_root, write_json, write_text
 from .report import METHOD_LABEL, METHOD_STYLE, markdown_table, pyplot
 from .runner import Context, run_many
-from .scenes import FOAM_LEVELS, LEVELS, level_order, load_scene
+from .scenes import FOAM_LEVELS, LEVELS, level_order, load_scene, wes_coefficient
 from .spec import RunSpec
 
 OGEES = ("ogee45", "ogee60")
@@ -70,7 +71,7 @@ def rating_scenes(ogee):
 
 
 def wes_discharge(ratio, hd):
-    """q [m²/s] of the WES crest at H_e = ratio H_d: C H_e^1.5, C = accuracy.wes_coefficient
+    """q [m²/s] of the WES crest at H_e = ratio H_d: C H_e^1.5, C = scenes.wes_coefficient
     (2.20 (H_e/H_d)^0.12); the discharge of the rating scenes' case files."""
     he = ratio * hd
     return wes_coefficient(he, hd) * he ** 1.5
@@ -270,7 +271,7 @@ def render(table, meta):
          "probes.csv head.eta, interFoam's from the comparison tool's surface line over "
          "x_head ± H_d/4. C WES = 2.20 (H_e/H_d)^0.12 at the H_e/H_d measured; err = C/C WES − 1. "
          "C vol (WC-MPS): η from the water's volume at the gauge, as the battery's C vol "
-         "(study/accuracy.py volume_surface), err vol against WES at its own H_e/H_d. "
+         "(study/metrics.py volume_surface), err vol against WES at its own H_e/H_d. "
          "C line: the surface line's C for both methods (the study's hyd.discharge_coefficient).", "",
          "![C against H_e/H_d](rating.png)", ""]
     body = []

@@ -26,7 +26,7 @@ RHO = 1000.0       # water density [kg/m³]
 #   H/H_d = 1 (USACE/USBR), what Scene.expectations scores against;
 # - WES_C_DESIGN, WES_EXPONENT: the WES standard crest's design curve C(H_e) =
 #   C_d (H_e/H_d)^0.12 (USACE HDC 111-3 / USBR; the exponent fits it for 0.5 < H_e/H_d < 1.5),
-#   C_d = 2.20 m^0.5/s at the design head (accuracy.wes_coefficient; re-exported there).
+#   C_d = 2.20 m^0.5/s at the design head (wes_coefficient below).
 WES_C_BAND = (2.18, 2.22)
 WES_C_DESIGN = 2.20
 WES_EXPONENT = 0.12

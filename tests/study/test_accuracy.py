@@ -1,4 +1,4 @@
-"""The accuracy battery's metrics (study/accuracy.py) on small synthetic particle frames
+"""The accuracy battery's metrics (study/metrics.py) on small synthetic particle frames
 whose answer is known, so that a wrong metric fails here; and the battery's plan, run
 names and table. One end-to-end test runs the reduced battery on a few steps."""
 import math
@@ -9,9 +9,13 @@ import numpy as np
 
 from helpers import WCMPS, TempDir, need_compare, need_wcmps
 from study import accuracy as acc
+from study import accuracy_table
+from study import bed as bedmod
+from study import metrics
+from study import run_files
 from study.common import ROOT
 from study.runner import Context
-from study.scenes import G, RHO, discharge_coefficient, energy_head, load_scene
+from study.scenes import G, RHO, discharge_coefficient, energy_head, load_scene, wes_coefficient
 
 
 def frame(x, y, u=None, v=None, p=None, kind=None):
@@ -54,7 +58,7 @@ class Hydrostatic(unittest.TestCase):
 
     def test_exact_field_has_no_error(self):
         frames = [(t, self.tank(0.0)) for t in (1.5, 1.6, 1.7)]
-        m = acc.hydrostatic_metrics(frames, self.dl, 0.0, 0.2, 0.8)
+        m = metrics.hydrostatic_metrics(frames, self.dl, 0.0, 0.2, 0.8)
         self.assertAlmostEqual(m["surface_m"], 0.5, places=12)
         self.assertAlmostEqual(m["depth_m"], 0.5, places=12)
         for f in ("0.25", "0.5", "0.75"):
@@ -67,8 +71,8 @@ class Hydrostatic(unittest.TestCase):
         # a row's centre or between rows, and the exact field has no error against it
         fr = self.tank(0.0)
         for y0 in (0.375, 0.25, 0.1234):
-            self.assertAlmostEqual(acc.weight_above(fr, y0, self.dl, 0.2, 0.8), RHO * G * (0.5 - y0), places=6)
-        m = acc.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
+            self.assertAlmostEqual(metrics.weight_above(fr, y0, self.dl, 0.2, 0.8), RHO * G * (0.5 - y0), places=6)
+        m = metrics.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
         for f in ("0.25", "0.5", "0.75"):
             self.assertAlmostEqual(m["levels"][f]["error_pct_weight"], 0.0, places=6)
 
@@ -77,13 +81,13 @@ class Hydrostatic(unittest.TestCase):
         fr = self.tank(0.0)
         top = fr["y"] > fr["y"].max() - 1e-9
         fr["y"][top] -= 0.2 * self.dl
-        self.assertAlmostEqual(acc.free_surface(fr, self.dl, 0.2, 0.8), 0.5 - 0.2 * self.dl, places=9)
-        self.assertAlmostEqual(acc.weight_above(fr, 0.25, self.dl, 0.2, 0.8), RHO * G * 0.25, places=6)
+        self.assertAlmostEqual(metrics.free_surface(fr, self.dl, 0.2, 0.8), 0.5 - 0.2 * self.dl, places=9)
+        self.assertAlmostEqual(metrics.weight_above(fr, 0.25, self.dl, 0.2, 0.8), RHO * G * 0.25, places=6)
 
     def test_bias_and_std(self):
         # frame biases 100 and 300 Pa: mean error 200 Pa, std 100 Pa
         frames = [(1.5, self.tank(100.0)), (1.6, self.tank(300.0))]
-        m = acc.hydrostatic_metrics(frames, self.dl, 0.0, 0.2, 0.8)
+        m = metrics.hydrostatic_metrics(frames, self.dl, 0.0, 0.2, 0.8)
         rgh = RHO * G * 0.5
         for f, frac in (("0.25", 0.25), ("0.5", 0.5), ("0.75", 0.75)):
             lv = m["levels"][f]
@@ -96,26 +100,26 @@ class Hydrostatic(unittest.TestCase):
         fr = self.tank(0.0)
         k = np.round(fr["y"] / self.dl - 0.5).astype(int)
         fr["p"] = fr["p"] + np.where(k % 2 == 0, 1.0, -1.0) * 0.1 * RHO * G * 0.5
-        m = acc.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
+        m = metrics.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
         for f in ("0.25", "0.5", "0.75"):
             self.assertAlmostEqual(m["levels"][f]["error_pct_rhogH"], 0.0, places=6)
 
     def test_wall_particles_and_walls_are_ignored(self):
         fr = with_walls(self.tank(0.0), 0.0, self.dl, 0.5 * self.dl)
         fr["p"][fr["kind"] == 1] = 1e6
-        m = acc.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
+        m = metrics.hydrostatic_metrics([(0.0, fr)], self.dl, 0.0, 0.2, 0.8)
         self.assertAlmostEqual(m["levels"]["0.75"]["error_pct_local"], 0.0, places=9)
 
     def test_surface_from_interior_columns(self):
         x, y = lattice(0.0, 1.0, 0.0, 25, self.dl)
         y = y + np.where(x < 0.1, 0.2, 0.0)     # a wall-side bump outside the interior lines
-        self.assertAlmostEqual(acc.free_surface(frame(x, y), self.dl, 0.2, 0.8), 0.5)
+        self.assertAlmostEqual(metrics.free_surface(frame(x, y), self.dl, 0.2, 0.8), 0.5)
 
     def test_floor_and_extent_of_the_tank_case(self):
         with open(ROOT / "mpsCases" / "hydrostatic.toml", "rb") as f:
             case = tomllib.load(f)
-        self.assertEqual(acc.tank_extent(case), (0.0, 1.0))
-        self.assertAlmostEqual(float(acc.walls_floor(case)(0.5)), 0.0)
+        self.assertEqual(bedmod.tank_extent(case), (0.0, 1.0))
+        self.assertAlmostEqual(float(bedmod.walls_floor(case)(0.5)), 0.0)
 
 
 class DamBreak(unittest.TestCase):
@@ -124,8 +128,8 @@ class DamBreak(unittest.TestCase):
     def test_front_skips_lone_spray(self):
         x, y = lattice(0.0, 1.4, 0.0, 5, self.dl)
         fr = frame(np.r_[x, 2.5], np.r_[y, 0.05])
-        self.assertAlmostEqual(acc.front_position(fr, self.dl, 0.0), 1.4, places=9)
-        self.assertAlmostEqual(acc.front_position(fr, self.dl, -0.1), 1.5, places=9)
+        self.assertAlmostEqual(metrics.front_position(fr, self.dl, 0.0), 1.4, places=9)
+        self.assertAlmostEqual(metrics.front_position(fr, self.dl, -0.1), 1.5, places=9)
 
     def test_z_star_at_t_star(self):
         # front x = 1 + 2 t (m), frames every 0.02 s
@@ -135,7 +139,7 @@ class DamBreak(unittest.TestCase):
             # the lattice rounds its width to whole spacings; shift it to the exact front
             x = x + (1.0 + 2.0 * t - (x.max() + 0.5 * self.dl))
             frames.append((float(t), frame(x, y)))
-        m = acc.dambreak_metrics(frames, self.dl, 0.0, 1.0, x_end=4.0)
+        m = metrics.dambreak_metrics(frames, self.dl, 0.0, 1.0, x_end=4.0)
         s = math.sqrt(2 * G / 1.0)
         for T in (0.5, 1.0, 2.0):
             t = T / s
@@ -151,7 +155,7 @@ class Ogee(unittest.TestCase):
         # flat approach at -0.075, vertical face at x = -0.0141, crest y = -x^2 / (2 R)
         xs = np.linspace(-0.0141, 0.05, 100)
         pts = [[-0.25, -0.075], [-0.0141, -0.075]] + [[x, -x * x / 0.05] for x in xs]
-        return acc.Bed(pts)
+        return bedmod.Bed(pts)
 
     def test_bed_envelope(self):
         b = self.bed()
@@ -160,20 +164,20 @@ class Ogee(unittest.TestCase):
         self.assertAlmostEqual(float(b(0.02)), -0.008, places=5)
 
     def test_gauge_reuses_energy_head_and_discharge_coefficient(self):
-        g = acc.gauge_metrics(0.05, -0.125, 0.031, self.bed(), 0.05)
+        g = metrics.gauge_metrics(0.05, -0.125, 0.031, self.bed(), 0.05)
         self.assertAlmostEqual(g["H_e_m"], energy_head(0.05, 0.031, 0.075))
         self.assertAlmostEqual(g["H_e_m"], 0.05 + (0.031 / 0.125) ** 2 / (2 * G))
         self.assertAlmostEqual(g["C"], discharge_coefficient(0.05, 0.031, 0.075))
         self.assertAlmostEqual(g["C_wes"], 2.20 * (g["H_e_m"] / 0.05) ** 0.12)
         self.assertAlmostEqual(g["C_error_pct"], 100 * (g["C"] / g["C_wes"] - 1))
         # at the design head the WES coefficient is 2.20 and q = 2.2 H_d^1.5 scores 0 %
-        self.assertAlmostEqual(acc.wes_coefficient(0.05, 0.05), 2.20)
+        self.assertAlmostEqual(wes_coefficient(0.05, 0.05), 2.20)
         hd = 0.05
         q = 2.2 * hd ** 1.5
         eta = hd
         for _ in range(60):
             eta = hd - (q / (eta + 0.075)) ** 2 / (2 * G)
-        g = acc.gauge_metrics(eta, -0.125, q, self.bed(), hd)
+        g = metrics.gauge_metrics(eta, -0.125, q, self.bed(), hd)
         self.assertAlmostEqual(g["H_e_over_H_d"], 1.0, places=9)
         self.assertAlmostEqual(g["C_error_pct"], 0.0, places=6)
 
@@ -192,7 +196,7 @@ class Ogee(unittest.TestCase):
         b = self.bed()
         for first in (0.5 * self.dl, 1.0 * self.dl):      # wall Δl/2 behind the bed / on it
             fr = with_walls(self.crest_frame(first), 0.0, self.dl, first)
-            speed, y, h, n = acc.crest_bottom_row([(0.0, fr)], self.dl, b)
+            speed, y, h, n = metrics.crest_bottom_row([(0.0, fr)], self.dl, b)
             self.assertAlmostEqual(speed, 1.0)
             self.assertAlmostEqual(h, first)
             self.assertEqual(n, 2)      # two columns within 0.75 Δl of x = 0
@@ -201,19 +205,19 @@ class Ogee(unittest.TestCase):
         b = self.bed()
         # cells filling the bed-to-surface strip exactly: fraction 1
         fr = with_walls(self.crest_frame(0.5 * self.dl), 0.0, self.dl, 0.5 * self.dl)
-        self.assertAlmostEqual(acc.area_fraction([(0.0, fr)], self.dl, b), 1.0, delta=0.01)
+        self.assertAlmostEqual(metrics.area_fraction([(0.0, fr)], self.dl, b), 1.0, delta=0.01)
         # rows 1.25 Δl apart (bulked): N dl^2 over the larger area, 0.8 in the limit
         fr = self.crest_frame(0.625 * self.dl, dy=1.25 * self.dl, speeds=[1.0] * 20)
-        self.assertAlmostEqual(acc.area_fraction([(0.0, fr)], self.dl, b), 0.8, delta=0.01)
+        self.assertAlmostEqual(metrics.area_fraction([(0.0, fr)], self.dl, b), 0.8, delta=0.01)
         # the paper layout (first row 1 Δl above the bed): 1 from bed + Δl/2
         fr = self.crest_frame(1.0 * self.dl, speeds=[1.0] * 8)
-        self.assertAlmostEqual(acc.area_fraction([(0.0, fr)], self.dl, b, bed_offset=0.5 * self.dl),
+        self.assertAlmostEqual(metrics.area_fraction([(0.0, fr)], self.dl, b, bed_offset=0.5 * self.dl),
                                1.0, delta=0.01)
-        self.assertLess(acc.area_fraction([(0.0, fr)], self.dl, b), 0.96)
+        self.assertLess(metrics.area_fraction([(0.0, fr)], self.dl, b), 0.96)
 
 
     def test_volume_surface(self):
-        b = acc.Bed([[-1, -0.075], [1, -0.075]])
+        b = bedmod.Bed([[-1, -0.075], [1, -0.075]])
         dl = self.dl
         hw = 8 * dl
         xs = (np.arange(-10, 10) + 0.5) * dl - 0.125
@@ -221,39 +225,39 @@ class Ogee(unittest.TestCase):
         X, K = np.meshgrid(xs, np.arange(10))
         Y = -0.075 + (K + 0.5) * dl
         fr = frame(X.ravel(), Y.ravel())
-        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl)
+        self.assertAlmostEqual(metrics.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl)
         # the lattice drifted by 0.3 Δl: the window still reads 10 Δl (a 4 Δl hard strip
         # would count whole columns in or out)
         fr = frame(X.ravel() + 0.3 * dl, Y.ravel())
-        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl,
+        self.assertAlmostEqual(metrics.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl,
                                delta=0.01 * dl)
         # compressed by 1 % (p = 0.01 ρ₀c₀²): the water's volume, and its surface, 1 % lower
         c0 = 20.0
         fr = frame(X.ravel(), Y.ravel())
         fr["p"] = np.full(X.size, 0.01 * 1000.0 * c0 * c0)
-        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw, c0), -0.075 + 10 * dl / 1.01)
+        self.assertAlmostEqual(metrics.volume_surface([(0.0, fr)], dl, b, -0.125, hw, c0), -0.075 + 10 * dl / 1.01)
         # the top row packed to 0.8 Δl over the one below: the top particle + Δl/2 reads 0.2 Δl
         # low, the volume does not
         Y = np.where(K == 9, Y - 0.2 * dl, Y)
         fr = frame(X.ravel(), Y.ravel())
-        self.assertAlmostEqual(acc.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl)
-        self.assertAlmostEqual(acc.free_surface(fr, dl, -0.125 - 2 * dl, -0.125 + 2 * dl),
+        self.assertAlmostEqual(metrics.volume_surface([(0.0, fr)], dl, b, -0.125, hw), -0.075 + 10 * dl)
+        self.assertAlmostEqual(metrics.free_surface(fr, dl, -0.125 - 2 * dl, -0.125 + 2 * dl),
                                -0.075 + 9.8 * dl)
 
 
 class CurvedBed(unittest.TestCase):
     def test_critical_flow_theory(self):
-        self.assertAlmostEqual(acc.critical_flow_depth(0.1115, 0.30), 0.459, delta=0.001)
-        self.assertAlmostEqual(acc.critical_flow_depth(0.0375, 0.30), 0.378, delta=0.001)
-        y = acc.critical_flow_depth(0.1115, 0.30)
+        self.assertAlmostEqual(metrics.critical_flow_depth(0.1115, 0.30), 0.459, delta=0.001)
+        self.assertAlmostEqual(metrics.critical_flow_depth(0.0375, 0.30), 0.378, delta=0.001)
+        y = metrics.critical_flow_depth(0.1115, 0.30)
         yc = (0.1115 ** 2 / G) ** (1 / 3)
         self.assertAlmostEqual(y + 0.1115 ** 2 / (2 * G * y * y), 0.30 + 1.5 * yc, places=9)
 
     def test_upstream_depth_from_the_bed(self):
         dl = 0.02
-        bed = acc.Bed([[-3.0, 0.01], [0.0, 0.01]])
+        bed = bedmod.Bed([[-3.0, 0.01], [0.0, 0.01]])
         x, y = lattice(-2.2, -1.2, 0.01, 22, dl)           # surface 0.01 + 0.44
-        d = acc.upstream_depth([(0.0, frame(x, y))], dl, bed, -1.9, -1.5)
+        d = metrics.upstream_depth([(0.0, frame(x, y))], dl, bed, -1.9, -1.5)
         self.assertAlmostEqual(d, 0.44, places=9)
 
 
@@ -319,7 +323,7 @@ class Battery(TempDir, unittest.TestCase):
              "note": "not run: about 220 CPU min estimated, over the 60 min budget"},
             {"scene": "ogee45_Hd", "kind": "ogee", "level": "medium", "spacing_m": 0.005,
              "note": "", "status": "ok", "cpu_s": 74.0,
-             "metrics": {"gauges": {"head": acc.gauge_metrics(0.0547, -0.125, 0.0246, acc.Bed([[-1, -0.075], [0, -0.075]]), 0.05)},
+             "metrics": {"gauges": {"head": metrics.gauge_metrics(0.0547, -0.125, 0.0246, bedmod.Bed([[-1, -0.075], [0, -0.075]]), 0.05)},
                          "crest_row": {"speed_ms": 0.64, "ideal_ms": 1.0, "ratio": 0.64, "y_m": 0.0054},
                          "area_fraction": 0.872, "area_fraction_bed_half": 0.924,
                          "ref": {"nappe_elevation": {"rmse": 0.00727, "kind": "surface", "reference": "USACE"}},
@@ -331,7 +335,7 @@ class Battery(TempDir, unittest.TestCase):
              "status": "ok", "cpu_s": 22.5,
              "metrics": {"upstream_depth": {"depth_m": 0.4776, "paper_m": 0.447, "theory_m": 0.4593,
                                             "error_pct_paper": 6.8, "error_pct_theory": 4.0}}}]
-        md, rows = acc.render(entries, {"variant": "x", "sets": {}, "levels": ["medium"],
+        md, rows = accuracy_table.render(entries, {"variant": "x", "sets": {}, "levels": ["medium"],
                                         "budget_cpu_s": 3600, "wcmps": "wcmps", "date": "now",
                                         "load_average": (1.0, 1.0, 1.0)})
         self.assertIn("+4.9", md)
@@ -371,14 +375,14 @@ class Files(TempDir, unittest.TestCase):
             '<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1"><Collection>\n'
             + "".join(f'<DataSet timestep="{t}" group="" part="0" file="particles_{i:06d}.vtp"/>\n'
                       for i, t in enumerate((0.0, 0.5, 1.0))) + "</Collection></VTKFile>\n")
-        fr = acc.load_frames(run, (0.4, 1.0))
+        fr = run_files.load_frames(run, (0.4, 1.0))
         self.assertEqual([t for t, _ in fr], [0.5, 1.0])
         self.assertAlmostEqual(fr[1][1]["y"][1], 1.4)
         self.assertEqual(list(fr[0][1]["kind"]), [0, 1])
         self.assertEqual(list(fr[0][1]["v"]), [2.0, 4.0])
         (run / "probes.csv").write_text("time,a.p,head.eta\n0,1,0.05\n1,3,0.07\n2,5,0.09\n")
-        pr = acc.read_probes(run)
-        m, s = acc.window_mean(pr, "head.eta", (1.0, 2.0))
+        pr = run_files.read_probes(run)
+        m, s = run_files.window_mean(pr, "head.eta", (1.0, 2.0))
         self.assertAlmostEqual(m, 0.08)
         self.assertAlmostEqual(s, 0.01)
 
@@ -391,7 +395,7 @@ class EndToEnd(TempDir, unittest.TestCase):
 
     def test_bed_from_the_geometry(self):
         s = load_scene("ogee45_Hd")
-        bed = acc.scene_bed(s, WCMPS, 0.01)
+        bed = bedmod.scene_bed(s, WCMPS, 0.01)
         self.assertAlmostEqual(float(bed(-0.125)), -0.075, places=6)
         self.assertAlmostEqual(float(bed(0.0)), 0.0, places=4)
 

@@ -17,9 +17,11 @@ import numpy as np
 
 from helpers import TempDir
 from study import accuracy as acc
+from study import bed as bedmod
+from study import metrics
 from study import rating
 from study.common import ROOT, sets_tag
-from study.scenes import G, LEVELS, discharge_coefficient, energy_head, load_scene
+from study.scenes import G, LEVELS, discharge_coefficient, energy_head, load_scene, wes_coefficient
 
 # The rating scenes made for it from the WES discharge (the design-head ones before them);
 # the others are Table 1's (their q is the paper's, not WES's).
@@ -85,8 +87,8 @@ class WesDischarge(unittest.TestCase):
             he = r * hd
             self.assertAlmostEqual(rating.wes_discharge(r, hd), 2.20 * r ** 0.12 * he ** 1.5, places=12)
         # C = 2.20 (H_e/H_d)^0.12: 2.024 at half the design head, 2.310 at 1.5 H_d
-        self.assertAlmostEqual(acc.wes_coefficient(0.5 * hd, hd), 2.0244, places=4)
-        self.assertAlmostEqual(acc.wes_coefficient(1.5 * hd, hd), 2.3097, places=4)
+        self.assertAlmostEqual(wes_coefficient(0.5 * hd, hd), 2.0244, places=4)
+        self.assertAlmostEqual(wes_coefficient(1.5 * hd, hd), 2.3097, places=4)
 
     def test_the_case_files_carry_the_wes_discharge_at_their_head(self):
         for name in WES_DERIVED:
@@ -188,7 +190,7 @@ def fake_mps_run(folder, scene, eta_window, eta_before=0.2, noise=()):
 
 def flat_bed(scene):
     hp = scene.bed["weir_height"]
-    return acc.Bed([[-2.0, -hp], [-0.02, -hp], [-0.0199, 0.0], [0.5, 0.0]])
+    return bedmod.Bed([[-2.0, -hp], [-0.02, -hp], [-0.0199, 0.0], [0.5, 0.0]])
 
 
 class Reading(TempDir, unittest.TestCase):
@@ -212,7 +214,7 @@ class Reading(TempDir, unittest.TestCase):
         self.assertAlmostEqual(h["C_error_pct"], 100 * (h["C"] / h["C_wes"] - 1), places=9)
         self.assertAlmostEqual(h["eta_std_m"], 0.001, delta=1e-5)
         # exactly the battery's reading of the same folder
-        self.assertEqual(h, acc.ogee_gauges(s, rec["output"], win, flat_bed(s))["head"])
+        self.assertEqual(h, metrics.ogee_gauges(s, rec["output"], win, flat_bed(s))["head"])
         self.assertEqual(p["C_line"], 1.9)          # the surface line's, beside it
         self.assertIsNone(p["head_volume"])         # no frames: no volume reading
 
@@ -231,7 +233,7 @@ class Reading(TempDir, unittest.TestCase):
         p = rating.read_point(s, rec, win, flat_bed(s), {}, [(2.5, frame), (2.6, frame)])
         v = p["head_volume"]
         self.assertAlmostEqual(v["eta_m"], -hp + rows * dl, places=12)
-        self.assertAlmostEqual(v["C"], acc.gauge_metrics(-hp + rows * dl, x0, s.discharge, flat_bed(s), 0.05)["C"],
+        self.assertAlmostEqual(v["C"], metrics.gauge_metrics(-hp + rows * dl, x0, s.discharge, flat_bed(s), 0.05)["C"],
                                places=9)
         row = rating.point_row({"scene": s.name, "ratio": 0.5, "method": "mps", "level": "medium",
                                 "note": "", "est_cpu_s": 30.0}, s, rec, p)
@@ -251,7 +253,7 @@ class Reading(TempDir, unittest.TestCase):
         self.assertEqual(h["x_m"], s.gauges["head"])
         self.assertAlmostEqual(h["C"], c_line, places=12)
         self.assertAlmostEqual(h["H_e_m"], energy_head(eta, s.discharge, 0.38), places=12)
-        self.assertAlmostEqual(h["C_wes"], acc.wes_coefficient(h["H_e_m"], 0.051), places=12)
+        self.assertAlmostEqual(h["C_wes"], wes_coefficient(h["H_e_m"], 0.051), places=12)
         # a line with no water at the gauge: no point, and the row says why
         p = rating.read_point(s, rec, (3.0, 4.0), flat_bed(s), {})
         self.assertIsNone(p["head"])
