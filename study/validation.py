@@ -107,6 +107,13 @@ def _drop_title(text):
     return "\n".join(lines).strip("\n")
 
 
+def _drop_local_images(text):
+    """The text without its image lines that name a file beside the results file
+    (`![..](rating.png)`): results/ is not tracked, so from a page such a link is broken."""
+    kept = [line for line in text.splitlines() if not re.fullmatch(r"\s*!\[[^\]]*\]\([^/():]+\)\s*", line)]
+    return re.sub(r"\n{3,}", "\n\n", "\n".join(kept)).strip("\n")
+
+
 def _float(x):
     try:
         return float(x)
@@ -178,6 +185,7 @@ def render_source(src, root, results_root=None):
     body = _section(text, heading) if heading else _drop_title(text)
     if body is None:
         return None, f"{name} has no section '{heading}'"
+    body = _drop_local_images(body)
     date, solver = _meta_of(path)
     stamp = f"from `{src}`, {date}" + (f", solver `{solver}`" if solver else " (the results name no solver)")
     return body, stamp

@@ -72,7 +72,8 @@ class Generator(TempDir, unittest.TestCase):
             "date": "2026-12-21 22:41:40 UTC", "wcmps": "results/.bin/wcmps-e519d6a10ce51cd2"}}))
         rat = self.tmp / "results" / "rating" / "ogee45" / "default"
         rat.mkdir(parents=True)
-        (rat / "rating.md").write_text("# Rating curve\n\n| H_e/H_d | C |\n|---|---|\n| 1 | 2.2 |\n")
+        (rat / "rating.md").write_text("# Rating curve\n\n![C against H_e/H_d](rating.png)\n\n"
+                                       "| H_e/H_d | C |\n|---|---|\n| 1 | 2.2 |\n")
         os.utime(rat / "rating.md", (1766361600, 1766361600))   # 2025-12-22 00:00 UTC
         (self.tmp / "docs").mkdir()
         self.page = self.tmp / "docs" / "page.md"
@@ -101,6 +102,9 @@ class Generator(TempDir, unittest.TestCase):
         self.assertNotIn("ogee45_H100", beds)
         # without a JSON: the file's date and no solver
         self.assertIn("2025-12-22 00:00 UTC (the results name no solver)", text)
+        # the rating's figure lies beside its results file, untracked: its link is left out
+        self.assertIn("| 1 | 2.2 |", text)
+        self.assertNotIn("rating.png", text)
         # the hand-written text around the blocks is kept
         for kept in ("Hand-written set-up.", "Between.", "Hand-written discussion."):
             self.assertIn(kept, text)
