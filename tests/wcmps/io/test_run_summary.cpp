@@ -1,0 +1,102 @@
+// summary.json (io/run_summary.hpp) written for a solver that has not stepped: the
+// status, the particle counts by kind, the run's figures as given, the open boundaries'
+// fields only with open boundaries, an instability's where and when, and a clear error
+// where the folder cannot take the file.
+#include "test_support.hpp"
+#include "wcmps/case/case_loader.hpp"
+#include "wcmps/case/scene_builder.hpp"
+#include "wcmps/io/atomic_file.hpp"
+#include "wcmps/io/run_summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace wcmps;
+
+namespace {
+
+const std::string kTank = R"(
+name = "summary_tank"
+[particles]
+spacing = 0.05
+[eos]
+u_max = 1.0
+[time]
+end_time = 0.1
+[[walls]]
+points = [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [1.0, 0.5]]
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.5, 0.2]
+)";
+
+std::string readFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `"key" : value` as toml++'s JSON writer prints it.
+std::string field(const std::string& key, const std::string& value) { return "\"" + key + "\" : " + value; }
+
+}  // namespace
+
+TEST(RunSummary, CarriesTheRunsFiguresAndItsCounts) {
+  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const Solver solver(config, buildParticles(config));
+  RunResult result;
+  result.steps = 120;
+  result.endTime = 0.05;
+  result.wallSeconds = 2.0;
+  result.particleStepsPerSecond = 1234.5;
+  const auto dir = test::scratchDir("run-summary-ok");
+  std::filesystem::create_directories(dir);
+  writeRunSummary(dir, config, solver, result, 1.5, 2);
+  const std::string text = readFile(dir / "summary.json");
+  const Particles& ps = solver.particles();
+  for (const std::string& expected :
+       {field("status", "\"ok\""), field("case", "\"summary_tank\""), field("steps", "120"), field("threads", "2"),
+        field("cpu_s", "1.5"), field("wall_s", "2.0"), field("particle_steps_per_s", "1234.5"),
+        field("fluid", std::to_string(ps.count(Kind::Fluid))), field("wall", std::to_string(ps.count(Kind::Wall))),
+        field("total", std::to_string(ps.size())), field("c0", "10.0")})
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in\n" << text;
+  // fluid particle-steps over the wall time
+  const double fluidRate = static_cast<double>(ps.count(Kind::Fluid)) * 120.0 / 2.0;
+  std::ostringstream rate;
+  rate << fluidRate;
+  EXPECT_NE(text.find(field("fluid_particle_steps_per_s", rate.str())), std::string::npos) << text;
+  // a closed tank: no open boundaries' fields, no instability
+  for (const char* absent : {"q_in", "inflow_particles", "storage_min", "instability", "failure"})
+    EXPECT_EQ(text.find(absent), std::string::npos) << absent << " in\n" << text;
+}
+
+TEST(RunSummary, NamesWhereAnUnstableRunFailed) {
+  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const Solver solver(config, buildParticles(config));
+  RunResult result;
+  result.status = RunStatus::Unstable;
+  result.steps = 7;
+  result.endTime = 0.01;
+  result.instability = Instability{8, 0.0125, 42, Vec2(0.25, 0.125), "speed exceeds c0"};
+  const auto dir = test::scratchDir("run-summary-unstable");
+  std::filesystem::create_directories(dir);
+  writeRunSummary(dir, config, solver, result, 0.1, 1);
+  const std::string text = readFile(dir / "summary.json");
+  for (const std::string& expected : {field("status", "\"unstable\""), field("step", "8"), field("time", "0.0125"),
+                                      field("particle", "42"), field("x", "0.25"), field("y", "0.125"),
+                                      field("reason", "\"speed exceeds c0\"")})
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in\n" << text;
+}
+
+TEST(RunSummary, AFolderThatIsNotThereIsAClearError) {
+  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const Solver solver(config, buildParticles(config));
+  const auto dir = test::scratchDir("run-summary-missing") / "not" / "there";
+  EXPECT_THROW(writeRunSummary(dir, config, solver, RunResult{}, 0.0, 1), OutputError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.json"));
+}
