@@ -8,6 +8,7 @@
 #include "wcmps/operator_constants.hpp"
 #include "wcmps/scratch.hpp"
 
+#include <algorithm>
 #include <random>
 
 namespace wcmps::test {
@@ -51,5 +52,8 @@ inline Scene makeScene(int n, int m, double jitter, bool withWall, double wallDe
   s.scratch.resize(s.ps.size());
   return s;
 }
+
+// |a - b| / |b|: how far a sweep's vector is from its reference operator's.
+inline double relativeDifference(const Vec2& a, const Vec2& b) { return (a - b).norm() / std::max(1e-300, b.norm()); }
 
 }  // namespace wcmps::test

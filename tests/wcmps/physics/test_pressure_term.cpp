@@ -21,9 +21,8 @@ using namespace wcmps;
 namespace {
 using test::kDl;
 using test::makeScene;
+using test::relativeDifference;
 using test::Scene;
-
-double relativeDifference(const Vec2& a, const Vec2& b) { return (a - b).norm() / std::max(1e-300, b.norm()); }
 }  // namespace
 
 TEST(PressureTerm, PressureAccelerationIsTheGradientOperator) {
