@@ -10,6 +10,7 @@
 #include "wcmps/io/checkpoint.hpp"
 #include "wcmps/run.hpp"
 #include "wcmps/solver.hpp"
+#include "wcmps/thread_governor.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>
@@ -163,6 +164,9 @@ int commandBench(const std::vector<std::string>& args) {
   if (steps <= 0 || threads < 0) throw po::error("--steps and --threads must be positive");
   const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
   if (threads > 0) omp_set_num_threads(threads);
+  // Without --threads, as a run without it: the count chosen as it goes.
+  wcmps::ThreadGovernor governor(threads > 0 ? 1 : omp_get_max_threads());
+  const int most = omp_get_max_threads();
   wcmps::Solver solver(config, wcmps::buildParticles(config));
   for (int warm = 0; warm < 5; ++warm) solver.step();  // first touches, caches
   std::array<double, static_cast<std::size_t>(wcmps::Phase::Count)> before{};
@@ -170,10 +174,13 @@ int commandBench(const std::vector<std::string>& args) {
   double listEntries = 0.0;  // summed over the measured steps
   const double start = omp_get_wtime();
   for (long s = 0; s < steps; ++s) {
+    if (governor.threads() != omp_get_max_threads()) omp_set_num_threads(governor.threads());
+    const double stepStart = omp_get_wtime();
     if (auto bad = solver.step()) {
       std::cerr << "wcmps bench: unstable at step " << bad->step << ": " << bad->reason << '\n';
       return wcmps::code(wcmps::ExitCode::Unstable);
     }
+    governor.record(omp_get_wtime() - stepStart);
     listEntries += static_cast<double>(solver.neighbourList().entries());
   }
   const double wall = omp_get_wtime() - start;
@@ -185,7 +192,7 @@ int commandBench(const std::vector<std::string>& args) {
   const double peakBytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
   const auto& ps = solver.particles();
   const std::size_t particles = ps.size() - ps.count(wcmps::Kind::Storage);
-  std::cout << "particles=" << particles << " fluid=" << ps.count(wcmps::Kind::Fluid) << " threads=" << omp_get_max_threads()
+  std::cout << "particles=" << particles << " fluid=" << ps.count(wcmps::Kind::Fluid) << " threads=" << most
             << " steps=" << steps << " wall_s=" << wall
             << " particle_steps_per_s=" << static_cast<double>(particles) * steps / wall
             << " fluid_particle_steps_per_s=" << static_cast<double>(ps.count(wcmps::Kind::Fluid)) * steps / wall
@@ -193,6 +200,8 @@ int commandBench(const std::vector<std::string>& args) {
             << " neighbour_visits_per_s=" << sweeps * listEntries / wall
             << " bytes_per_particle=" << static_cast<double>(solver.bytes()) / static_cast<double>(ps.size())
             << " peak_rss_bytes_per_particle=" << peakBytes / static_cast<double>(ps.size());
+  if (threads == 0 && most > 1)
+    std::cout << " chosen_threads_last=" << omp_get_max_threads() << " steps_on_one=" << governor.stepsOnOne();
   for (std::size_t p = 0; p < before.size(); ++p)
     std::cout << ' ' << wcmps::kPhaseNames[p] << "_s=" << solver.phaseSeconds(static_cast<wcmps::Phase>(p)) - before[p];
   std::cout << '\n';

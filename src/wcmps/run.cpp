@@ -7,6 +7,7 @@
 #include "wcmps/io/progress_line.hpp"
 #include "wcmps/io/run_summary.hpp"
 #include "wcmps/io/vtk_output.hpp"
+#include "wcmps/thread_governor.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>
@@ -48,6 +49,8 @@ ExitCode exitCode(RunStatus s) noexcept {
 RunResult runCase(const CaseConfig& c, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = omp_get_max_threads();
+  // Without --threads the run chooses between all cores and one as it goes.
+  ThreadGovernor governor(options.threads > 0 ? 1 : threads);
   RunResult result;
   result.outDir = !options.outDir.empty() ? options.outDir : !options.restartFrom.empty() ? options.restartFrom : fs::path("runs") / c.name;
 
@@ -95,6 +98,8 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
       result.status = RunStatus::Interrupted;
       break;
     }
+    if (governor.threads() != omp_get_max_threads()) omp_set_num_threads(governor.threads());
+    const auto stepStart = std::chrono::steady_clock::now();
     try {
       if (auto bad = solver.step()) {
         result.status = RunStatus::Unstable;
@@ -108,6 +113,7 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
                        std::to_string(solver.steps() + 1) + " " + e.what();
       break;
     }
+    governor.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count());
     if (solver.time() >= schedule.nextProbe - eps) {
       probes.write(solver.time(), solver.particles(), solver.grid(), solver.constants().reDensity);
       while (schedule.nextProbe <= solver.time() + eps) schedule.nextProbe += c.probeInterval;
@@ -126,6 +132,8 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
   }
   progress.finish();
   result.wallSeconds = wall();
+  result.threadUse = ThreadUse{options.threads <= 0 && threads > 1, omp_get_max_threads(), governor.probes(),
+                               governor.stepsOnOne(), governor.lastRatio()};
   result.steps = solver.steps();
   result.endTime = solver.time();
   probes.flush();

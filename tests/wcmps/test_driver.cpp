@@ -110,6 +110,23 @@ TEST(Driver, ShortRunWritesTheOutputSet) {
   for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
 }
 
+TEST(Driver, ARunChoosingItsThreadsEndsBitForBitLikeOneOnOneThread) {
+  // The open-boundary ogee with the generalized preset: without --threads the run probes
+  // all cores against one after ten steps and may switch (thread_governor.hpp); its frames
+  // are the one-thread run's, byte for byte.
+  const std::string run = "run '" + sourcePath("mpsCases/ogee45_H100.toml") + "' --end-time 0.03 " +
+                          "--set time.output_interval=0.015 --set 'mps.scheme=\"generalized\"' --out '";
+  const fs::path one = scratchDir("threads-one"), chosen = scratchDir("threads-chosen");
+  ASSERT_EQ(runDriver(run + one.string() + "' --threads 1").exitCode, 0);
+  ASSERT_EQ(runDriver(run + chosen.string() + "'").exitCode, 0);
+  for (const char* f : {"particles_000001.vtp", "particles_000002.vtp"})
+    EXPECT_TRUE(readFile(one / f) == readFile(chosen / f)) << f << " differs";
+  const std::string summary = readFile(chosen / "summary.json");
+  if (summary.find("\"threads\" : 1,") == std::string::npos) {  // a machine with more than one core
+    EXPECT_NE(summary.find("\"thread_choice\""), std::string::npos) << summary;
+  }
+}
+
 TEST(Driver, InstabilityStopsWithExitThreeAndKeepsTheLastGoodState) {
   // Courant number 5 and a sound speed below the flow speed: the dam break must fail.
   const fs::path out = scratchDir("unstable");

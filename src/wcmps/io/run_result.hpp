@@ -12,6 +12,16 @@ namespace wcmps {
 
 enum class RunStatus { Ok, Unstable, StorageExhausted, Interrupted };
 
+// How a run used its threads: pinned by --threads, or chosen while it ran
+// (thread_governor.hpp).
+struct ThreadUse {
+  bool chosen = false;     // no --threads: the governor chose
+  int last = 0;            // the count of the last step
+  long probes = 0;         // how often it timed all threads against one
+  long stepsOnOne = 0;     // steps it ran on one thread
+  double lastRatio = 0.0;  // the last probe's median step, all threads over one
+};
+
 struct RunResult {
   RunStatus status = RunStatus::Ok;
   std::filesystem::path outDir;
@@ -21,6 +31,7 @@ struct RunResult {
   double particleStepsPerSecond = 0.0;
   std::optional<Instability> instability;
   std::string failure;  // StorageExhausted: the message
+  ThreadUse threadUse;
 };
 
 }  // namespace wcmps

@@ -63,6 +63,13 @@ void writeRunSummary(const fs::path& dir, const CaseConfig& c, const Solver& sol
     summary.insert("storage_min", static_cast<std::int64_t>(open.storageMin()));
     if (const Inflow* in = open.inflow()) summary.insert("inlet_depth", in->depth());
   }
+  if (r.threadUse.chosen) {
+    const ThreadUse& t = r.threadUse;
+    summary.insert("thread_choice", toml::table{{"last", t.last},
+                                                {"probes", static_cast<std::int64_t>(t.probes)},
+                                                {"steps_on_one", static_cast<std::int64_t>(t.stepsOnOne)},
+                                                {"last_ratio", t.lastRatio}});
+  }
   if (!r.failure.empty()) summary.insert("failure", r.failure);
   if (r.instability) {
     const Instability& bad = *r.instability;

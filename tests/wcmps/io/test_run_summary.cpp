@@ -70,9 +70,23 @@ TEST(RunSummary, CarriesTheRunsFiguresAndItsCounts) {
   std::ostringstream rate;
   rate << fluidRate;
   EXPECT_NE(text.find(field("fluid_particle_steps_per_s", rate.str())), std::string::npos) << text;
-  // a closed tank: no open boundaries' fields, no instability
-  for (const char* absent : {"q_in", "inflow_particles", "storage_min", "instability", "failure"})
+  // a closed tank: no open boundaries' fields, no instability; threads pinned: no choice
+  for (const char* absent : {"q_in", "inflow_particles", "storage_min", "instability", "failure", "thread_choice"})
     EXPECT_EQ(text.find(absent), std::string::npos) << absent << " in\n" << text;
+}
+
+TEST(RunSummary, SaysHowTheThreadCountWasChosen) {
+  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const Solver solver(config, buildParticles(config));
+  RunResult result;
+  result.threadUse = ThreadUse{true, 1, 3, 45, 1.5};
+  const auto dir = test::scratchDir("run-summary-threads");
+  std::filesystem::create_directories(dir);
+  writeRunSummary(dir, config, solver, result, 0.1, 2);
+  const std::string text = readFile(dir / "summary.json");
+  for (const std::string& expected : {std::string("\"thread_choice\" : {"), field("last", "1"), field("probes", "3"),
+                                      field("steps_on_one", "45"), field("last_ratio", "1.5"), field("threads", "2")})
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in\n" << text;
 }
 
 TEST(RunSummary, NamesWhereAnUnstableRunFailed) {

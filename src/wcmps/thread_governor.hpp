@@ -1,0 +1,47 @@
+// The thread count of a run that was not given one (`wcmps run` without --threads): the
+// run times itself and steps on the faster of all cores and one thread.
+// Why: every sweep ends at a barrier, so a step on two threads takes as long as its slower
+// thread; with another process on the second core that thread is descheduled for whole
+// time slices and a run on two threads is slower than on one (bench/README: 0.61 x with one
+// busy process beside it, 0.10 x under heavier load). The results do not depend on the
+// count (every parallel loop writes per particle; the reductions are max and min), so the
+// run may switch at any step.
+// Every `period` steps (and first after `warmup` steps) it probes: `window` steps on all
+// the threads, `window` on one, and keeps the count whose median step was shorter until
+// the next probe.
+#pragma once
+
+#include <vector>
+
+namespace wcmps {
+
+class ThreadGovernor {
+ public:
+  // most: the count to run with when the machine is free (OpenMP's default).
+  explicit ThreadGovernor(int most, long warmup = 10, long window = 15, long period = 1500);
+
+  // The thread count for the next step.
+  [[nodiscard]] int threads() const noexcept { return current_; }
+  // After each step: its wall seconds. Advances the probe; may change threads().
+  void record(double seconds);
+
+  [[nodiscard]] int most() const noexcept { return most_; }
+  [[nodiscard]] long probes() const noexcept { return probes_; }
+  [[nodiscard]] long stepsOnOne() const noexcept { return stepsOnOne_; }
+  // The last probe's median step on all threads over that on one (> 1: one was faster).
+  [[nodiscard]] double lastRatio() const noexcept { return lastRatio_; }
+
+ private:
+  enum class Phase { Steady, OnMost, OnOne };
+  void start(Phase p);
+
+  int most_, current_;
+  long warmup_, window_, period_;
+  Phase phase_ = Phase::Steady;
+  long stepsInPhase_ = 0, stepsSinceProbe_ = 0, probes_ = 0, stepsOnOne_ = 0;
+  std::vector<double> onMost_, onOne_;
+  double lastRatio_ = 0.0;
+  bool warmedUp_ = false;
+};
+
+}  // namespace wcmps
