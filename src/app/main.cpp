@@ -165,8 +165,8 @@ int commandBench(const std::vector<std::string>& args) {
   const wcmps::CaseConfig config = wcmps::loadCase(a.file, a.overrides);
   if (threads > 0) omp_set_num_threads(threads);
   // Without --threads, as a run without it: the count chosen as it goes.
-  wcmps::ThreadGovernor governor(threads > 0 ? 1 : omp_get_max_threads());
   const int most = omp_get_max_threads();
+  wcmps::ThreadGovernor governor(most, threads == 0);
   wcmps::Solver solver(config, wcmps::buildParticles(config));
   for (int warm = 0; warm < 5; ++warm) solver.step();  // first touches, caches
   std::array<double, static_cast<std::size_t>(wcmps::Phase::Count)> before{};

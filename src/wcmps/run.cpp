@@ -50,7 +50,7 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = omp_get_max_threads();
   // Without --threads the run chooses between all cores and one as it goes.
-  ThreadGovernor governor(options.threads > 0 ? 1 : threads);
+  ThreadGovernor governor(threads, options.threads <= 0);
   RunResult result;
   result.outDir = !options.outDir.empty() ? options.outDir : !options.restartFrom.empty() ? options.restartFrom : fs::path("runs") / c.name;
 

@@ -11,8 +11,13 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
-ThreadGovernor::ThreadGovernor(int most, long warmup, long window, long period)
-    : most_(std::max(1, most)), current_(most_), warmup_(warmup), window_(std::max(1L, window)), period_(period) {}
+ThreadGovernor::ThreadGovernor(int most, bool choose, long warmup, long window, long period)
+    : most_(std::max(1, most)),
+      current_(most_),
+      choose_(choose && most_ > 1),
+      warmup_(warmup),
+      window_(std::max(1L, window)),
+      period_(period) {}
 
 void ThreadGovernor::start(Phase p) {
   phase_ = p;
@@ -22,7 +27,7 @@ void ThreadGovernor::start(Phase p) {
 }
 
 void ThreadGovernor::record(double seconds) {
-  if (most_ == 1) return;  // nothing to choose
+  if (!choose_) return;  // pinned, or one core: nothing to choose
   if (current_ == 1) ++stepsOnOne_;
   ++stepsInPhase_;
   switch (phase_) {

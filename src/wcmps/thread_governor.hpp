@@ -17,8 +17,9 @@ namespace wcmps {
 
 class ThreadGovernor {
  public:
-  // most: the count to run with when the machine is free (OpenMP's default).
-  explicit ThreadGovernor(int most, long warmup = 10, long window = 15, long period = 1500);
+  // most: the count to run with when the machine is free (OpenMP's default, or --threads);
+  // choose false (--threads given): always most.
+  ThreadGovernor(int most, bool choose, long warmup = 10, long window = 15, long period = 1500);
 
   // The thread count for the next step.
   [[nodiscard]] int threads() const noexcept { return current_; }
@@ -36,6 +37,7 @@ class ThreadGovernor {
   void start(Phase p);
 
   int most_, current_;
+  bool choose_;
   long warmup_, window_, period_;
   Phase phase_ = Phase::Steady;
   long stepsInPhase_ = 0, stepsSinceProbe_ = 0, probes_ = 0, stepsOnOne_ = 0;

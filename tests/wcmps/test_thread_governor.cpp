@@ -20,7 +20,7 @@ std::vector<int> drive(ThreadGovernor& g, long steps, double onMost, double onOn
 }  // namespace
 
 TEST(ThreadGovernor, DropsToOneThreadWhenOneIsFasterAndComesBack) {
-  ThreadGovernor g(2, /*warmup*/ 3, /*window*/ 4, /*period*/ 20);
+  ThreadGovernor g(2, true, /*warmup*/ 3, /*window*/ 4, /*period*/ 20);
   // A busy second core: two threads take 3 ms a step, one 2 ms.
   std::vector<int> used = drive(g, 3 + 4 + 4, 3e-3, 2e-3);
   EXPECT_EQ(std::vector<int>(used.begin(), used.begin() + 7), std::vector<int>(7, 2));  // warm-up, then on all
@@ -38,7 +38,7 @@ TEST(ThreadGovernor, DropsToOneThreadWhenOneIsFasterAndComesBack) {
 }
 
 TEST(ThreadGovernor, KeepsAllThreadsWhenTheyAreFaster) {
-  ThreadGovernor g(2, 3, 4, 20);
+  ThreadGovernor g(2, true, 3, 4, 20);
   (void)drive(g, 100, 1e-3, 2e-3);
   EXPECT_EQ(g.threads(), 2);
   EXPECT_GE(g.probes(), 3);
@@ -46,16 +46,18 @@ TEST(ThreadGovernor, KeepsAllThreadsWhenTheyAreFaster) {
 }
 
 TEST(ThreadGovernor, APinnedOrOneCoreRunIsLeftAlone) {
-  ThreadGovernor g(1);
-  const std::vector<int> used = drive(g, 5000, 1.0, 1e-9);
-  EXPECT_EQ(used, std::vector<int>(5000, 1));
-  EXPECT_EQ(g.probes(), 0);
+  for (const int most : {1, 2}) {
+    ThreadGovernor g(most, most == 1);  // one core choosing; two threads pinned
+    const std::vector<int> used = drive(g, 5000, 1.0, 1e-9);
+    EXPECT_EQ(used, std::vector<int>(5000, most)) << most;
+    EXPECT_EQ(g.probes(), 0);
+  }
 }
 
 TEST(ThreadGovernor, AMedianIgnoresASingleSlowStep) {
   // One 50 ms hiccup (a page fault, an output) in the window on all threads does not
   // send the run to one thread.
-  ThreadGovernor g(2, 0, 5, 1000);
+  ThreadGovernor g(2, true, 0, 5, 1000);
   const double onMost[] = {1e-3, 50e-3, 1e-3, 1e-3, 1e-3};
   g.record(1e-3);  // the warm-up's one step
   for (double t : onMost) g.record(t);
