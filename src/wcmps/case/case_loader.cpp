@@ -319,7 +319,10 @@ void readStorage(TableReader storage, CaseConfig& c) {
   double fluidEstimate = 0.0;
   for (const auto& b : c.fluid) fluidEstimate += (b.max - b.min).prod() / (c.spacing * c.spacing);
   const bool open = c.inlet.type != InletType::None || c.outlet.type != OutletType::None;
-  const long fallback = open ? std::max(2000L, static_cast<long>(0.5 * fluidEstimate)) : 0L;
+  // Held to the particle limit before the cast: a fluid block far larger than its spacing
+  // (refused later, by the particle count) must not overflow a long here.
+  const double half = std::min(0.5 * fluidEstimate, static_cast<double>(kMaxParticles));
+  const long fallback = open ? std::max(2000L, static_cast<long>(half)) : 0L;
   c.storageParticles = storage.integer("particles", 0, static_cast<long>(kMaxParticles), fallback);
   c.storageSource = storage.locationOf("particles");
   if (c.inlet.type != InletType::None && c.storageParticles == 0)
