@@ -416,8 +416,13 @@ CaseConfig loadCaseTable(toml::table root, const std::string& file, const std::v
   const double particles = estimatedParticles(c);
   if (particles > kMaxParticles || cells > kMaxCells) {
     std::ostringstream why;
-    why << "the case asks for about " << particles << " particles (limit " << kMaxParticles
-        << "); refused before allocating";
+    const Vec2 extent = c.domain.max - c.domain.min;
+    if (particles > kMaxParticles)
+      why << "the case asks for about " << particles << " particles (limit " << kMaxParticles << ")";
+    else  // the domain grows with the walls, the open boundaries' zones and an inlet's depth
+      why << "the domain, " << extent.x() << " m by " << extent.y() << " m, holds about " << cells
+          << " neighbour cells at this spacing (limit " << kMaxCells << ")";
+    why << "; refused before allocating";
     throw CaseError(locate(file, root["particles"].node() ? root["particles"]["spacing"].node()->source()
                                                           : root.source(),
                            "particles.spacing", why.str()));
