@@ -174,13 +174,10 @@ int commandBench(const std::vector<std::string>& args) {
   double listEntries = 0.0;  // summed over the measured steps
   const double start = omp_get_wtime();
   for (long s = 0; s < steps; ++s) {
-    if (governor.threads() != omp_get_max_threads()) omp_set_num_threads(governor.threads());
-    const double stepStart = omp_get_wtime();
-    if (auto bad = solver.step()) {
+    if (auto bad = governor.timed([&] { return solver.step(); })) {
       std::cerr << "wcmps bench: unstable at step " << bad->step << ": " << bad->reason << '\n';
       return wcmps::code(wcmps::ExitCode::Unstable);
     }
-    governor.record(omp_get_wtime() - stepStart);
     listEntries += static_cast<double>(solver.neighbourList().entries());
   }
   const double wall = omp_get_wtime() - start;
@@ -200,7 +197,7 @@ int commandBench(const std::vector<std::string>& args) {
             << " neighbour_visits_per_s=" << sweeps * listEntries / wall
             << " bytes_per_particle=" << static_cast<double>(solver.bytes()) / static_cast<double>(ps.size())
             << " peak_rss_bytes_per_particle=" << peakBytes / static_cast<double>(ps.size());
-  if (threads == 0 && most > 1)
+  if (governor.chooses())
     std::cout << " chosen_threads_last=" << omp_get_max_threads() << " steps_on_one=" << governor.stepsOnOne();
   for (std::size_t p = 0; p < before.size(); ++p)
     std::cout << ' ' << wcmps::kPhaseNames[p] << "_s=" << solver.phaseSeconds(static_cast<wcmps::Phase>(p)) - before[p];

@@ -98,10 +98,8 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
       result.status = RunStatus::Interrupted;
       break;
     }
-    if (governor.threads() != omp_get_max_threads()) omp_set_num_threads(governor.threads());
-    const auto stepStart = std::chrono::steady_clock::now();
     try {
-      if (auto bad = solver.step()) {
+      if (auto bad = governor.timed([&] { return solver.step(); })) {
         result.status = RunStatus::Unstable;
         result.instability = bad;
         break;
@@ -113,7 +111,6 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
                        std::to_string(solver.steps() + 1) + " " + e.what();
       break;
     }
-    governor.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count());
     if (solver.time() >= schedule.nextProbe - eps) {
       probes.write(solver.time(), solver.particles(), solver.grid(), solver.constants().reDensity);
       while (schedule.nextProbe <= solver.time() + eps) schedule.nextProbe += c.probeInterval;
@@ -132,8 +129,8 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
   }
   progress.finish();
   result.wallSeconds = wall();
-  result.threadUse = ThreadUse{options.threads <= 0 && threads > 1, omp_get_max_threads(), governor.probes(),
-                               governor.stepsOnOne(), governor.lastRatio()};
+  result.threadUse = ThreadUse{governor.chooses(), omp_get_max_threads(), governor.probes(), governor.stepsOnOne(),
+                               governor.lastRatio()};
   result.steps = solver.steps();
   result.endTime = solver.time();
   probes.flush();

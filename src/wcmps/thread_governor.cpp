@@ -33,8 +33,7 @@ void ThreadGovernor::record(double seconds) {
   switch (phase_) {
     case Phase::Steady:
       ++stepsSinceProbe_;
-      if ((!warmedUp_ && stepsSinceProbe_ >= warmup_) || (warmedUp_ && stepsSinceProbe_ >= period_)) {
-        warmedUp_ = true;
+      if (stepsSinceProbe_ >= (probes_ == 0 ? warmup_ : period_)) {
         onMost_.clear();
         onOne_.clear();
         start(Phase::OnMost);

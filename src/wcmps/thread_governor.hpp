@@ -11,6 +11,8 @@
 // the next probe.
 #pragma once
 
+#include <omp.h>
+
 #include <vector>
 
 namespace wcmps {
@@ -25,8 +27,19 @@ class ThreadGovernor {
   [[nodiscard]] int threads() const noexcept { return current_; }
   // After each step: its wall seconds. Advances the probe; may change threads().
   void record(double seconds);
+  // One step of the run's loop: step() on threads(), timed and recorded; returns step()'s
+  // result. A step that throws is not recorded.
+  template <class Step>
+  auto timed(Step&& step) {
+    if (current_ != omp_get_max_threads()) omp_set_num_threads(current_);
+    const double start = omp_get_wtime();
+    auto result = step();
+    record(omp_get_wtime() - start);
+    return result;
+  }
 
-  [[nodiscard]] int most() const noexcept { return most_; }
+  // Whether it chooses at all (false: pinned by --threads, or one core).
+  [[nodiscard]] bool chooses() const noexcept { return choose_; }
   [[nodiscard]] long probes() const noexcept { return probes_; }
   [[nodiscard]] long stepsOnOne() const noexcept { return stepsOnOne_; }
   // The last probe's median step on all threads over that on one (> 1: one was faster).
@@ -43,7 +56,6 @@ class ThreadGovernor {
   long stepsInPhase_ = 0, stepsSinceProbe_ = 0, probes_ = 0, stepsOnOne_ = 0;
   std::vector<double> onMost_, onOne_;
   double lastRatio_ = 0.0;
-  bool warmedUp_ = false;
 };
 
 }  // namespace wcmps
