@@ -7,20 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 
 namespace fs = std::filesystem;
 using wcmps::test::runDriver;
+using wcmps::test::readFile;
 using wcmps::test::scratchDir;
 using wcmps::test::sourcePath;
 
 namespace {
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string expectation(const fs::path& file) {
   const std::string first = readFile(file).substr(0, readFile(file).find('\n'));

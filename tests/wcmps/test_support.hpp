@@ -1,5 +1,5 @@
-// Shared helpers of the solver tests: case files from mpsCases/, the driver binary,
-// scratch directories.
+// Shared helpers of the solver tests: case files from mpsCases/, a minimal case, the driver
+// binary, scratch directories, reading a file back.
 #pragma once
 
 #include "wcmps/case/case_loader.hpp"
@@ -7,12 +7,37 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
 namespace wcmps::test {
 
+// A case with only what the loader requires: a 1 m x 0.5 m tank, 0.5 m x 0.2 m of water.
+inline const std::string kMinimalCase = R"(
+[particles]
+spacing = 0.02
+[eos]
+u_max = 1.0
+[time]
+end_time = 0.1
+[[walls]]
+points = [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [1.0, 0.5]]
+[[fluid]]
+min = [0.0, 0.0]
+max = [0.5, 0.2]
+)";
+
 inline std::string sourcePath(const std::string& relative) { return std::string(WCMPS_SOURCE_DIR) + "/" + relative; }
+
+// A file's whole content, byte for byte ("" if it cannot be read).
+inline std::string readFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 inline std::filesystem::path scratchDir(const std::string& name) {
   const auto dir = std::filesystem::path(WCMPS_BINARY_DIR) / "test-scratch" / name;

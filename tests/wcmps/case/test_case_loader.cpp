@@ -18,6 +18,7 @@
 #include <vector>
 
 using namespace wcmps;
+using wcmps::test::kMinimalCase;
 
 namespace {
 
@@ -66,21 +67,6 @@ double paperNumber(const std::string& cell) {
   const auto at = cell.find("paper: ");
   return at == std::string::npos ? leadingNumber(cell) : leadingNumber(cell.substr(at + 7));
 }
-
-// A case with only what the loader requires: a 1 m x 0.5 m tank, 0.5 m x 0.2 m of water.
-const std::string kMinimalCase = R"(
-[particles]
-spacing = 0.02
-[eos]
-u_max = 1.0
-[time]
-end_time = 0.1
-[[walls]]
-points = [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [1.0, 0.5]]
-[[fluid]]
-min = [0.0, 0.0]
-max = [0.5, 0.2]
-)";
 
 }  // namespace
 

@@ -10,11 +10,9 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <fcntl.h>
 #include <spawn.h>
-#include <sstream>
 #include <sys/wait.h>
 #include <thread>
 
@@ -27,12 +25,6 @@ namespace {
 const std::string kCase = sourcePath("mpsCases/channel.toml");
 const std::string kArgs = " --threads 2 --end-time 0.2 --checkpoint-interval 0.04";
 
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 bool hasCheckpoint(const fs::path& dir) {
   std::error_code ec;
@@ -88,10 +80,10 @@ TEST(Checkpoint, KilledAndRestartedRunEndsBitForBitLikeTheUninterruptedOne) {
   // checkpoint a restart of each would take.
   const fs::path name = wcmps::newestCheckpoint(whole).first.filename();
   ASSERT_EQ(wcmps::newestCheckpoint(killed).first.filename(), name);
-  EXPECT_TRUE(bytes(whole / name) == bytes(killed / name)) << "killed after " << delay << " ms: final states differ";
+  EXPECT_TRUE(readFile(whole / name) == readFile(killed / name)) << "killed after " << delay << " ms: final states differ";
   // The outputs line up as well: the same series and probe rows.
-  EXPECT_EQ(bytes(whole / "particles.pvd"), bytes(killed / "particles.pvd"));
-  EXPECT_EQ(bytes(whole / "probes.csv"), bytes(killed / "probes.csv"));
+  EXPECT_EQ(readFile(whole / "particles.pvd"), readFile(killed / "particles.pvd"));
+  EXPECT_EQ(readFile(whole / "probes.csv"), readFile(killed / "probes.csv"));
 }
 
 TEST(Checkpoint, SigtermStopsCleanlyWithACheckpoint) {
@@ -99,7 +91,7 @@ TEST(Checkpoint, SigtermStopsCleanlyWithACheckpoint) {
   const int status = runAndSignal(out, SIGTERM, 200);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_NE(bytes(out / "summary.json").find("\"status\" : \"interrupted\""), std::string::npos);
+  EXPECT_NE(readFile(out / "summary.json").find("\"status\" : \"interrupted\""), std::string::npos);
   EXPECT_TRUE(hasCheckpoint(out));
 }
 

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 #include <string>
 
 using namespace wcmps;
@@ -25,8 +24,5 @@ TEST(ProbeWriter, RestartKeepsTheRowOfItsCheckpointsStepThoughItsTimeIsPrintedRo
   {
     const ProbeWriter resumed(file, {}, {Gauge{"g", 0.0}}, 0.01, checkpoint);
   }
-  std::ifstream in(file);
-  std::stringstream kept;
-  kept << in.rdbuf();
-  EXPECT_EQ(kept.str(), "time,g.eta\n0,0.1\n0.04004,0.1\n0.08023072716,0.1\n");
+  EXPECT_EQ(test::readFile(file), "time,g.eta\n0,0.1\n0.04004,0.1\n0.08023072716,0.1\n");
 }

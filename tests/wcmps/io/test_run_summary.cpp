@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -19,35 +18,13 @@ using namespace wcmps;
 
 namespace {
 
-const std::string kTank = R"(
-name = "summary_tank"
-[particles]
-spacing = 0.05
-[eos]
-u_max = 1.0
-[time]
-end_time = 0.1
-[[walls]]
-points = [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [1.0, 0.5]]
-[[fluid]]
-min = [0.0, 0.0]
-max = [0.5, 0.2]
-)";
-
-std::string readFile(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // `"key" : value` as toml++'s JSON writer prints it.
 std::string field(const std::string& key, const std::string& value) { return "\"" + key + "\" : " + value; }
 
 }  // namespace
 
 TEST(RunSummary, CarriesTheRunsFiguresAndItsCounts) {
-  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const CaseConfig config = loadCaseText(test::kMinimalCase, "summary_tank.toml");
   const Solver solver(config, buildParticles(config));
   RunResult result;
   result.steps = 120;
@@ -57,7 +34,7 @@ TEST(RunSummary, CarriesTheRunsFiguresAndItsCounts) {
   const auto dir = test::scratchDir("run-summary-ok");
   std::filesystem::create_directories(dir);
   writeRunSummary(dir, config, solver, result, 1.5, 2);
-  const std::string text = readFile(dir / "summary.json");
+  const std::string text = test::readFile(dir / "summary.json");
   const Particles& ps = solver.particles();
   for (const std::string& expected :
        {field("status", "\"ok\""), field("case", "\"summary_tank\""), field("steps", "120"), field("threads", "2"),
@@ -76,21 +53,21 @@ TEST(RunSummary, CarriesTheRunsFiguresAndItsCounts) {
 }
 
 TEST(RunSummary, SaysHowTheThreadCountWasChosen) {
-  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const CaseConfig config = loadCaseText(test::kMinimalCase, "summary_tank.toml");
   const Solver solver(config, buildParticles(config));
   RunResult result;
   result.threadUse = ThreadUse{true, 1, 3, 45, 1.5};
   const auto dir = test::scratchDir("run-summary-threads");
   std::filesystem::create_directories(dir);
   writeRunSummary(dir, config, solver, result, 0.1, 2);
-  const std::string text = readFile(dir / "summary.json");
+  const std::string text = test::readFile(dir / "summary.json");
   for (const std::string& expected : {std::string("\"thread_choice\" : {"), field("last", "1"), field("probes", "3"),
                                       field("steps_on_one", "45"), field("last_ratio", "1.5"), field("threads", "2")})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in\n" << text;
 }
 
 TEST(RunSummary, NamesWhereAnUnstableRunFailed) {
-  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const CaseConfig config = loadCaseText(test::kMinimalCase, "summary_tank.toml");
   const Solver solver(config, buildParticles(config));
   RunResult result;
   result.status = RunStatus::Unstable;
@@ -100,7 +77,7 @@ TEST(RunSummary, NamesWhereAnUnstableRunFailed) {
   const auto dir = test::scratchDir("run-summary-unstable");
   std::filesystem::create_directories(dir);
   writeRunSummary(dir, config, solver, result, 0.1, 1);
-  const std::string text = readFile(dir / "summary.json");
+  const std::string text = test::readFile(dir / "summary.json");
   for (const std::string& expected : {field("status", "\"unstable\""), field("step", "8"), field("time", "0.0125"),
                                       field("particle", "42"), field("x", "0.25"), field("y", "0.125"),
                                       field("reason", "\"speed exceeds c0\"")})
@@ -108,7 +85,7 @@ TEST(RunSummary, NamesWhereAnUnstableRunFailed) {
 }
 
 TEST(RunSummary, AFolderThatIsNotThereIsAClearError) {
-  const CaseConfig config = loadCaseText(kTank, "summary_tank.toml");
+  const CaseConfig config = loadCaseText(test::kMinimalCase, "summary_tank.toml");
   const Solver solver(config, buildParticles(config));
   const auto dir = test::scratchDir("run-summary-missing") / "not" / "there";
   EXPECT_THROW(writeRunSummary(dir, config, solver, RunResult{}, 0.0, 1), OutputError);

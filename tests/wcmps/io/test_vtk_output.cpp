@@ -10,8 +10,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 using namespace wcmps;
@@ -87,10 +85,7 @@ TEST(VtkOutput, SeriesListsEachFrameWithItsTime) {
   EXPECT_TRUE(std::filesystem::exists(first));
   EXPECT_TRUE(std::filesystem::exists(second));
   EXPECT_NE(first, second);
-  std::ifstream in(dir / "particles.pvd");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string pvd = text.str();
+  const std::string pvd = test::readFile(dir / "particles.pvd");
   EXPECT_NE(pvd.find(first.filename().string()), std::string::npos) << pvd;
   EXPECT_NE(pvd.find(second.filename().string()), std::string::npos) << pvd;
   EXPECT_NE(pvd.find("0.125"), std::string::npos) << pvd;
