@@ -172,6 +172,7 @@ int commandBench(const std::vector<std::string>& args) {
   std::array<double, static_cast<std::size_t>(wcmps::Phase::Count)> before{};
   for (std::size_t p = 0; p < before.size(); ++p) before[p] = solver.phaseSeconds(static_cast<wcmps::Phase>(p));
   double listEntries = 0.0;  // summed over the measured steps
+  const long buildsBefore = solver.listBuilds();
   const double start = omp_get_wtime();
   for (long s = 0; s < steps; ++s) {
     if (auto bad = governor.timed([&] { return solver.step(); })) {
@@ -194,6 +195,7 @@ int commandBench(const std::vector<std::string>& args) {
             << " particle_steps_per_s=" << static_cast<double>(particles) * steps / wall
             << " fluid_particle_steps_per_s=" << static_cast<double>(ps.count(wcmps::Kind::Fluid)) * steps / wall
             << " neighbours_per_particle=" << listEntries / steps / static_cast<double>(particles)
+            << " steps_per_list_build=" << static_cast<double>(steps) / static_cast<double>(std::max(1L, solver.listBuilds() - buildsBefore))
             << " neighbour_visits_per_s=" << sweeps * listEntries / wall
             << " bytes_per_particle=" << static_cast<double>(solver.bytes()) / static_cast<double>(ps.size())
             << " peak_rss_bytes_per_particle=" << peakBytes / static_cast<double>(ps.size());

@@ -19,29 +19,29 @@ void NeighbourGrid::update(Particles& ps) {
   const std::size_t count = ps.size();
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   const auto storageCell = static_cast<std::uint32_t>(cells);  // one bucket past the grid
-  cellOf_.resize(count);
-  counts_.assign(cells + 1, 0);
+  // The sort's work arrays live only while it runs: the solver sorts once every several
+  // steps (when it rebuilds its neighbour lists), and memory is per particle.
+  std::vector<std::uint32_t> cellOf(count), counts(cells + 1, 0), order(count);
   const auto n = static_cast<long>(count);
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < n; ++il) {
     const auto i = static_cast<std::size_t>(il);
-    cellOf_[i] = ps.kind[i] == Kind::Storage ? storageCell
+    cellOf[i] = ps.kind[i] == Kind::Storage ? storageCell
                                              : static_cast<std::uint32_t>(cellY(ps.y[i]) * nx_ + cellX(ps.x[i]));
   }
-  for (std::size_t i = 0; i < count; ++i) ++counts_[cellOf_[i]];
+  for (std::size_t i = 0; i < count; ++i) ++counts[cellOf[i]];
   // Exclusive prefix sum -> first slot of each cell; stable scatter keeps order.
   std::uint32_t running = 0;
   for (std::size_t c = 0; c <= cells; ++c) {
-    const std::uint32_t k = counts_[c];
-    counts_[c] = running;
+    const std::uint32_t k = counts[c];
+    counts[c] = running;
     if (c < cells) cellStart_[c] = running;
     running += k;
   }
-  cellStart_[cells] = counts_[cells];
-  activeCount_ = counts_[cells];
-  order_.resize(count);
-  for (std::size_t i = 0; i < count; ++i) order_[counts_[cellOf_[i]]++] = static_cast<std::uint32_t>(i);
-  ps.permute(order_);
+  cellStart_[cells] = counts[cells];
+  activeCount_ = counts[cells];
+  for (std::size_t i = 0; i < count; ++i) order[counts[cellOf[i]]++] = static_cast<std::uint32_t>(i);
+  ps.permute(order);
 }
 
 }  // namespace wcmps

@@ -35,7 +35,7 @@ class NeighbourGrid {
   [[nodiscard]] const Box& domain() const noexcept { return domain_; }
   // Bytes held by the cell arrays (capacity).
   [[nodiscard]] std::size_t bytes() const noexcept {
-    return (cellStart_.capacity() + cellOf_.capacity() + order_.capacity() + counts_.capacity()) * sizeof(std::uint32_t);
+    return cellStart_.capacity() * sizeof(std::uint32_t);
   }
   // Number of particles placed in cells (all but storage).
   [[nodiscard]] std::size_t activeCount() const noexcept { return activeCount_; }
@@ -96,7 +96,6 @@ class NeighbourGrid {
   int nx_ = 1, ny_ = 1;
   std::size_t activeCount_ = 0;
   std::vector<std::uint32_t> cellStart_;  // nx*ny + 1 offsets into the sorted arrays
-  std::vector<std::uint32_t> cellOf_, order_, counts_;
 };
 
 }  // namespace wcmps

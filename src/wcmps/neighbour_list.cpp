@@ -13,11 +13,15 @@ bool runsSweeps(Kind k, bool withDummies) noexcept {
 }
 }  // namespace
 
-void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double radius,
-                          std::size_t expectedPerParticle, bool withDummies) {
+void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double nearRadius, double nearSkin,
+                          double farRadius, double farSkin, bool withDummies) {
   const std::size_t count = grid.activeCount();
   first_.resize(count);
   size_.resize(count);
+  nearSize_.resize(count);
+  near2_ = nearRadius * nearRadius;
+  const double near2 = (nearRadius + nearSkin) * (nearRadius + nearSkin);
+  const double far2 = std::max(near2, (farRadius + farSkin) * (farRadius + farSkin));
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   if (chunks_.size() < threads) chunks_.resize(threads);
   used_.assign(chunks_.size(), 0);
@@ -26,33 +30,45 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t lo = count * t / nt, hi = count * (t + 1) / nt;
-    // The buffer's size is its capacity (grown, never shrunk); `used` is the fill.
+    // The buffer's size is its capacity (grown when a compressed region needs more, never
+    // shrunk; so it settles near what the lists use); `used` is the fill.
     std::vector<std::uint32_t>& buffer = chunks_[t];
-    // The lattice count (above the mean of a flowing scene: 23-27 at radius 3.1 dl
-    // against 31); grown by an eighth when a compressed region needs more, so it
-    // settles after a few steps and memory stays near what the lists use.
-    if (buffer.empty()) buffer.resize((hi - lo) * expectedPerParticle + 1024);
+    std::vector<std::uint32_t> farPart;  // one particle's far part, appended after its near part
     std::size_t used = 0;
-    const double r2max = radius * radius;
     const double* xs = ps.x.data();
     const double* ys = ps.y.data();
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t before = used;
+      nearSize_[i] = 0;
       if (runsSweeps(ps.kind[i], withDummies)) {
         NeighbourGrid::IndexRange rows[3];
         const int nrows = grid.blockRows(xs[i], ys[i], rows);
         std::size_t candidates = 0;
         for (int r = 0; r < nrows; ++r) candidates += rows[r].end - rows[r].begin;
-        if (used + candidates > buffer.size()) buffer.resize(std::max(buffer.size() + buffer.size() / 8, used + candidates));
+        if (used + candidates > buffer.size()) {
+          // Grown to what the lists so far forecast for the whole chunk (one or two moves
+          // on the first build, each holding the old and the new buffer at once), by an
+          // eighth at least.
+          const std::size_t forecast = used / (i - lo + 1) * (hi - lo) * 17 / 16;
+          buffer.resize(std::max({buffer.size() + buffer.size() / 8, used + candidates, forecast}));
+        }
+        if (farPart.size() < candidates) farPart.resize(candidates);
         std::uint32_t* out = buffer.data() + used;
+        std::uint32_t* farOut = farPart.data();
         const double xi = xs[i], yi = ys[i];
         const auto self = static_cast<std::uint32_t>(i);
         for (int r = 0; r < nrows; ++r)
           for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
-            const double dx = xs[j] - xi, dy = ys[j] - yi;
-            *out = j;  // written always, kept only when inside: no branch in the loop
-            out += (dx * dx + dy * dy < r2max) & (j != self);
+            const double dx = xs[j] - xi, dy = ys[j] - yi, r2 = dx * dx + dy * dy;
+            // written always, kept only when inside: no branch in the loop
+            *out = j;
+            out += (r2 < near2) & (j != self);
+            *farOut = j;
+            farOut += (r2 >= near2) & (r2 < far2);
           }
+        const auto nearCount = static_cast<std::size_t>(out - (buffer.data() + before));
+        nearSize_[i] = static_cast<std::uint32_t>(nearCount);
+        out = std::copy(farPart.data(), farOut, out);
         used = static_cast<std::size_t>(out - buffer.data());
       }
       size_[i] = static_cast<std::uint32_t>(used - before);
@@ -74,7 +90,8 @@ std::size_t NeighbourList::entries() const noexcept {
 }
 
 std::size_t NeighbourList::bytes() const noexcept {
-  std::size_t total = first_.capacity() * sizeof(const std::uint32_t*) + size_.capacity() * sizeof(std::uint32_t);
+  std::size_t total = first_.capacity() * sizeof(const std::uint32_t*) +
+                      (size_.capacity() + nearSize_.capacity()) * sizeof(std::uint32_t);
   for (const auto& c : chunks_) total += c.size() * sizeof(std::uint32_t);
   return total;
 }

@@ -1,15 +1,14 @@
-// Neighbour lists built once per time step from the cell-linked list and reused by
-// every sweep of the step (SPS gradient, viscous term, number density, pressure
-// gradient). The list of particle i holds every j within `radius` of i at the start
-// of the step, in increasing index order (the order the cell traversal visits them),
-// so a sweep that filters it by distance sums exactly the terms, in exactly the
-// order, that a cell search would: results are unchanged, only the candidate
-// scanning (9 cells, about 3x the neighbours) is done once instead of four times.
+// Neighbour lists from the cell-linked list, kept over several time steps (Verlet
+// lists) and used by every sweep of a step (SPS gradient, viscous term, number density,
+// pressure gradient). The solver builds them at radii r_e plus a skin and rebuilds them
+// only once a particle has moved far enough that a pair closer than r_e could be missing
+// (Solver::updateNeighbours): the sweeps filter the list by distance at the particles'
+// current positions, so they sum exactly the pairs within r_e, as a cell search would.
 //
-// The sweeps after the prediction run at the predicted positions r* and the corrected
-// ones. The solver builds the lists with radius r_e plus twice the most a particle can
-// move in the step (Solver::pairMargin, at most dl/2 each: the solver stops the run
-// otherwise), so they still hold every pair closer than r_e there.
+// Each list holds first the j within the near radius (r_e of the number density plus the
+// skin), then those out to the far radius (the Laplacian's r_e plus the skin), each part in
+// increasing index order: a sweep over the shorter radius reads only the first part
+// (forEachWithin picks it). With equal radii the far part is empty.
 //
 // Only particles that run a sweep get a list: fluid, wall, fixed-inlet and buffer
 // particles (the last three need n and p), and dummy particles when they carry a pressure
@@ -35,19 +34,26 @@ class NeighbourList {
     [[nodiscard]] std::size_t size() const noexcept { return static_cast<std::size_t>(last - first); }
   };
 
-  // expectedPerParticle sizes the buffers on the first build (about pi (radius/dl)^2),
-  // so that later steps do not allocate.
-  void build(const Particles& ps, const NeighbourGrid& grid, double radius, std::size_t expectedPerParticle,
-             bool withDummies = false);
+  // Lists of every j within farRadius + farSkin of i, those within nearRadius + nearSkin
+  // first (nearRadius <= farRadius; both reaches at most the grid's cell size). They hold
+  // every pair within nearRadius (farRadius) until two particles have closed in by more
+  // than nearSkin (farSkin).
+  void build(const Particles& ps, const NeighbourGrid& grid, double nearRadius, double nearSkin, double farRadius,
+             double farSkin, bool withDummies = false);
+  // One part: every j within radius (sweeps at the positions of the build).
+  void build(const Particles& ps, const NeighbourGrid& grid, double radius, bool withDummies = false) {
+    build(ps, grid, radius, 0.0, radius, 0.0, withDummies);
+  }
 
   [[nodiscard]] Range of(std::size_t i) const noexcept { return {first_[i], first_[i] + size_[i]}; }
+  [[nodiscard]] Range nearOf(std::size_t i) const noexcept { return {first_[i], first_[i] + nearSize_[i]}; }
   // Calls f(j, dx, dy, r2) for every j of i's list closer than sqrt(radius2) at the
   // particles' current positions, (dx, dy) = x_j - x_i: the grid's forEachNeighbour
-  // over the list.
+  // over the list (its near part where radius2 is within the near radius).
   template <class F>
   void forEachWithin(const Particles& ps, std::size_t i, double radius2, F&& f) const {
     const double xi = ps.x[i], yi = ps.y[i];
-    for (const std::uint32_t j : of(i)) {
+    for (const std::uint32_t j : radius2 <= near2_ ? nearOf(i) : of(i)) {
       const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
       if (r2 < radius2) f(static_cast<std::size_t>(j), dx, dy, r2);
     }
@@ -61,8 +67,9 @@ class NeighbourList {
  private:
   std::vector<std::vector<std::uint32_t>> chunks_;  // one per thread, contiguous blocks of i
   std::vector<const std::uint32_t*> first_;
-  std::vector<std::uint32_t> size_;
-  std::vector<std::size_t> used_;  // entries filled in each chunk
+  std::vector<std::uint32_t> size_, nearSize_;  // of list i's size_[i], the first nearSize_[i] are the near part
+  std::vector<std::size_t> used_;               // entries filled in each chunk
+  double near2_ = 0.0;  // nearRadius^2: a sweep within it reads the near part
 };
 
 }  // namespace wcmps

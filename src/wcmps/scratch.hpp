@@ -21,7 +21,8 @@ struct Scratch {
     return total;
   }
   void resize(std::size_t n) {
-    for (auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV}) a->resize(n);  // pOld: by assignment, when used
+    // shift*: by shiftParticles, pOld: by assignment, when used
+    for (auto* a : {&ax, &ay, &px, &py, &nuEff}) a->resize(n);
   }
 };
 

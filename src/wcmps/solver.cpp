@@ -12,13 +12,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace wcmps {
 
 namespace {
 constexpr long kWallCheckInterval = 20;  // steps between the through-the-wall checks
 constexpr double kMaxStepSpacings = 0.5;  // the most a particle may move in a step, in dl
+// The neighbour lists' skin beyond r_e, in dl (or the step's pair margin where larger):
+// a wider skin rebuilds less often but every sweep scans more pairs beyond r_e (measured:
+// bench/README.md, "Neighbour lists kept over steps").
+constexpr double kListSkin = 0.3;
 
 PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
   return {c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity, c.volumeRelaxation};
@@ -48,9 +51,10 @@ class PhaseTimer {
 Solver::Solver(const CaseConfig& config, Particles particles)
     : config_(config),
       particles_(std::move(particles)),
-      // Cells one spacing wider than the density radius, so that searches at the
-      // predicted positions (moved < dl/2 in a step) still find every neighbour.
-      grid_(config.domain, std::max(config.reLaplacianMetres(), config.reDensityMetres() + config.spacing)),
+      // Cells wide enough for the lists' reach (updateNeighbours): the density radius and
+      // a skin of up to dl, the larger radius and the usual skin.
+      grid_(config.domain, std::max(std::max(config.reLaplacianMetres(), config.reDensityMetres()) + kListSkin * config.spacing,
+                                    config.reDensityMetres() + config.spacing)),
       constants_(operatorConstants(config)),
       viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw, config.cellShift() * config.spacing},
       boundaries_(config),
@@ -90,15 +94,57 @@ std::optional<Instability> Solver::step() {
 
 void Solver::updateNeighbours() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Neighbours)]);
+  // The lists hold every pair within r_e while no two particles have closed in by more
+  // than the skin. This step's sweeps run at the particles' positions now (viscous
+  // term, at r_e of the Laplacian, the far part) and after they move in the step
+  // (number density, pressure, at r_e of the density, the near part): the lists are kept
+  // while twice the farthest drift since the build fits in the far skin, and with the
+  // step's pair margin in the near one.
+  const double margin = pairMargin();
+  if (!listsStale_) {
+    drift_ = largestDrift();
+    if (2.0 * drift_ + margin <= listSkin_ && 2.0 * drift_ <= farSkin_) return;
+  }
   grid_.update(particles_);
-  // The cells are r_e + dl wide, what the step's largest allowed move needs; the lists
-  // only take the margin this step's motion can use (pairMargin), so the sweeps scan
-  // fewer pairs that lie beyond r_e. The first build sizes the buffers for the cell's
-  // radius, so later builds never allocate.
-  listRadius_ = std::max(config_.reLaplacianMetres(), config_.reDensityMetres() + pairMargin());
-  const double ratio = grid_.cellSize() / config_.spacing;
-  neighbours_.build(particles_, grid_, listRadius_, static_cast<std::size_t>(std::numbers::pi * ratio * ratio) + 1,
-                    config_.pressure.dummyPressure);
+  // The near skin takes the margin where it is larger (at most dl, pairMargin's bound);
+  // the far one what the cells leave beyond the larger radius.
+  const double reDensity = config_.reDensityMetres(), far = std::max(config_.reLaplacianMetres(), reDensity);
+  listSkin_ = std::max(kListSkin * config_.spacing, margin);
+  farSkin_ = std::min(listSkin_, grid_.cellSize() - far);
+  neighbours_.build(particles_, grid_, reDensity, listSkin_, far, farSkin_, config_.pressure.dummyPressure);
+  const auto count = static_cast<long>(grid_.activeCount());
+  builtX_.resize(static_cast<std::size_t>(count));
+  builtY_.resize(static_cast<std::size_t>(count));
+  double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (long i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    builtX_[k] = static_cast<float>(particles_.x[k]);
+    builtY_[k] = static_cast<float>(particles_.y[k]);
+    largest = std::max({largest, std::abs(particles_.x[k]), std::abs(particles_.y[k])});
+  }
+  // Half an ulp of the largest coordinate in each of x and y.
+  builtRounding_ = largest * std::numeric_limits<float>::epsilon();
+  drift_ = 0.0;
+  listsStale_ = false;
+  ++listBuilds_;
+}
+
+double Solver::largestDrift() const {
+  const auto count = static_cast<long>(grid_.activeCount());
+  const double* x = particles_.x.data();
+  const double* y = particles_.y.data();
+  const float* x0 = builtX_.data();
+  const float* y0 = builtY_.data();
+  const Kind* kind = particles_.kind.data();
+  double largest2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest2)
+  for (long i = 0; i < count; ++i) {
+    if (kind[i] == Kind::Storage) continue;  // returned and parked since the build
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+    largest2 = std::max(largest2, dx * dx + dy * dy);
+  }
+  return std::sqrt(largest2) + builtRounding_;
 }
 
 double Solver::pairMargin() const {
@@ -187,10 +233,9 @@ std::optional<Instability> Solver::correct() {
   }
   flow_.acceleration = accelerationMax;
   flow_.speed = speedMax;
-  // Two particles closed or opened by more than the lists' margin: a pair within r_e may
-  // be missing from this step's sums (counted; the tests require none).
-  // (The Laplacian's wider radius is only swept before the particles move.)
-  if (2.0 * moveMax > listRadius_ - config_.reDensityMetres()) ++listMarginMisses_;
+  // Two particles closed in by more than the lists' skin: a pair within r_e may be
+  // missing from this step's sums (counted; the tests require none).
+  if (2.0 * (drift_ + moveMax) > listSkin_) ++listMarginMisses_;
   if (config_.densityModel == DensityModel::Continuity)
     addCorrectionDivergence(ps, neighbours_, constants_, pressureEvolutionSettings(config_), dt, scratch_);
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
@@ -234,7 +279,9 @@ std::optional<Instability> Solver::checkWalls() {
 
 void Solver::applyBoundaries() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Boundaries)]);
-  boundaries_.apply(particles_, grid_.activeCount(), dt_.dt, time_);
+  // Particles taken from storage: the next step sorts and builds anew (a returned one
+  // is parked out of every list's reach: storage_pool.hpp).
+  if (boundaries_.apply(particles_, grid_.activeCount(), dt_.dt, time_)) listsStale_ = true;
 }
 
 void Solver::chooseTimeStep() {

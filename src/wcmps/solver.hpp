@@ -19,6 +19,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace wcmps {
 
@@ -63,11 +64,12 @@ class Solver {
   [[nodiscard]] double lastGoodTime() const noexcept { return lastGoodTime_; }
   [[nodiscard]] const NeighbourGrid& grid() const noexcept { return grid_; }
   [[nodiscard]] const NeighbourList& neighbourList() const noexcept { return neighbours_; }
-  // The lists' radius this step (r_e and the margin of the step's motion), and the steps
-  // whose motion outran that margin (none expected: pairMargin's bound is twice the last
-  // step's).
-  [[nodiscard]] double listRadius() const noexcept { return listRadius_; }
+  // The lists' skin beyond r_e of the density at their last build, the steps whose motion outran what
+  // was left of it (none expected: pairMargin's bound is twice the last step's), and how
+  // many steps built new lists (the rest reused the last ones).
+  [[nodiscard]] double listSkin() const noexcept { return listSkin_; }
   [[nodiscard]] long listMarginMisses() const noexcept { return listMarginMisses_; }
+  [[nodiscard]] long listBuilds() const noexcept { return listBuilds_; }
   [[nodiscard]] const OperatorConstants& constants() const noexcept { return constants_; }
   [[nodiscard]] double maxDensityError() const noexcept { return maxDensityError_; }
   [[nodiscard]] double runMaxDensityError() const noexcept { return runMaxDensityError_; }
@@ -76,7 +78,8 @@ class Solver {
   // Bytes of the per-particle arrays: the state, the last good state, the scratch,
   // the cells and the neighbour lists (capacities; the benchmark's memory figure).
   [[nodiscard]] std::size_t bytes() const noexcept {
-    return particles_.bytes() + lastGood_.bytes() + scratch_.bytes() + grid_.bytes() + neighbours_.bytes();
+    return particles_.bytes() + lastGood_.bytes() + scratch_.bytes() + grid_.bytes() + neighbours_.bytes() +
+           (builtX_.capacity() + builtY_.capacity()) * sizeof(float);
   }
   // Checkpoints: the state after a fresh sort by cell, so that a run restored from
   // it takes exactly the steps the uninterrupted run takes. solver_state.cpp.
@@ -84,7 +87,8 @@ class Solver {
   void restoreState(SolverState state);
 
  private:
-  void updateNeighbours();         // sort by cell, lists for the step's sweeps
+  void updateNeighbours();         // the lists for the step's sweeps: kept, or sorted by cell and rebuilt
+  [[nodiscard]] double largestDrift() const;  // farthest any particle moved since the lists were built
   void predict();                  // (14)-(16)
   void numberDensityAndPressure(double dt); // (5), (20), (22)
   std::optional<Instability> correct();  // (17) and the per-particle stability checks
@@ -109,8 +113,14 @@ class Solver {
   double time_ = 0.0;
   long steps_ = 0;
   FlowMaxima flow_;  // the time step's inputs, from the last step
-  double listRadius_ = 0.0;
+  double listSkin_ = 0.0;  // beyond r_e of the density (the near part of the lists)
+  double farSkin_ = 0.0;   // beyond the larger r_e (the whole list)
+  double drift_ = 0.0;  // largestDrift() at the start of this step
+  bool listsStale_ = true;  // particles sorted, or taken from storage, since the build
   long listMarginMisses_ = 0;
+  long listBuilds_ = 0;
+  std::vector<float> builtX_, builtY_;  // positions at the last build, to float's precision
+  double builtRounding_ = 0.0;          // the most that rounding to float moved one
   double maxDensityError_ = 0.0;
   double runMaxDensityError_ = 0.0;
   std::array<double, static_cast<std::size_t>(Phase::Count)> phaseSeconds_{};

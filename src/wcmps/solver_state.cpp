@@ -7,6 +7,7 @@ namespace wcmps {
 SolverState Solver::saveState() {
   // A fresh sort puts the particles in the order a restored run starts from.
   grid_.update(particles_);
+  listsStale_ = true;  // the sort moved the particles the lists point at
   SolverState s;
   s.particles = particles_;
   s.time = time_;
@@ -28,6 +29,7 @@ void Solver::restoreState(SolverState s) {
   boundaries_.restore(s.boundaries);
   scratch_.resize(particles_.size());
   grid_.update(particles_);  // already sorted: the order stays, the cells are rebuilt
+  listsStale_ = true;
   lastGood_ = particles_;
   lastGoodTime_ = time_;
 }

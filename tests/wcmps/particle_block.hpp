@@ -48,7 +48,7 @@ inline Scene makeScene(int n, int m, double jitter, bool withWall, double wallDe
   const double cell = s.k.reLaplacian + kDl;
   s.grid = NeighbourGrid(Box{Vec2(-0.1, -0.1), Vec2(n * kDl + 0.1, m * kDl + 0.1)}, cell);
   s.grid.update(s.ps);  // may reorder the particles: fields are set after it
-  s.list.build(s.ps, s.grid, cell, 64);
+  s.list.build(s.ps, s.grid, cell);
   s.scratch.resize(s.ps.size());
   return s;
 }

@@ -18,13 +18,15 @@ void OpenBoundaries::addInitialParticles(Particles& ps) const {
   StoragePool::fill(ps, storageParticles_);
 }
 
-void OpenBoundaries::apply(Particles& ps, std::size_t activeCount, double dt, double time) {
-  if (!active()) return;
+bool OpenBoundaries::apply(Particles& ps, std::size_t activeCount, double dt, double time) {
+  if (!active()) return false;
+  const long before = pool_.taken();
   pool_.beginStep(ps, activeCount);
   if (outflow_) outflowTotal_ += outflow_->apply(ps, activeCount, pool_);
   if (inflow_) inflowTotal_ += inflow_->apply(ps, pool_, dt, time);
   history_.push_back({time, inflowTotal_, outflowTotal_});
   if (history_.size() % 64 == 0) pool_.verify(ps);
+  return pool_.taken() != before;
 }
 
 double OpenBoundaries::rate(double t0, double t1, bool in) const {

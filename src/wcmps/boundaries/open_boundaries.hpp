@@ -41,8 +41,9 @@ class OpenBoundaries {
   [[nodiscard]] bool active() const noexcept { return inflow_ != nullptr || outflow_.has_value(); }
   // Inlet layers, the outlet wall and the storage pool of the initial state.
   void addInitialParticles(Particles& ps) const;
-  // After the correction of a step at `time` (end of the step).
-  void apply(Particles& ps, std::size_t activeCount, double dt, double time);
+  // After the correction of a step at `time` (end of the step). True when a particle
+  // was taken from storage.
+  bool apply(Particles& ps, std::size_t activeCount, double dt, double time);
 
   [[nodiscard]] long inflowParticles() const noexcept { return inflowTotal_; }
   [[nodiscard]] long outflowParticles() const noexcept { return outflowTotal_; }

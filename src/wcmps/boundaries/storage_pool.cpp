@@ -34,12 +34,14 @@ std::size_t StoragePool::take(Particles& ps, Kind kind, const Vec2& position, co
   ps.apx[i] = 0.0f;  // no pressure acceleration of its own until its first step as fluid
   ps.apy[i] = 0.0f;
   --available_;
+  ++taken_;
   fewest_ = std::min(fewest_, available_);
   return i;
 }
 
 void StoragePool::release(Particles& ps, std::size_t i) {
   ps.kind[i] = Kind::Storage;
+  ps.x[i] = ps.y[i] = kParked;
   ps.u[i] = ps.v[i] = ps.p[i] = ps.n[i] = 0.0;
   ps.surface[i] = 0;
   ++available_;

@@ -3,8 +3,12 @@
 // particles to it, inflow takes them from it, so the arrays never grow and inflow
 // and outflow counts need not match.
 //
-// The neighbour grid sorts storage particles to the end of the arrays at the start
-// of every step, so the free slots of a step are [activeCount, size).
+// The neighbour grid sorts storage particles to the end of the arrays whenever it
+// sorts, and the solver sorts at the start of every step after one that took a
+// particle (taken()), so the free slots of a step are [activeCount, size). A returned
+// particle stays where it is until the next sort, parked far outside every domain:
+// neighbour lists kept from before (Solver::updateNeighbours) still name it, and it
+// must lie beyond every radius.
 #pragma once
 
 #include "wcmps/particles.hpp"
@@ -31,6 +35,10 @@ class StoragePool {
   void release(Particles& ps, std::size_t i);
 
   [[nodiscard]] long available() const noexcept { return available_; }
+  // Particles taken so far (the neighbour lists are rebuilt after any).
+  [[nodiscard]] long taken() const noexcept { return taken_; }
+  // Where a returned particle waits for the next sort.
+  static constexpr double kParked = 1.0e30;
   [[nodiscard]] long fewest() const noexcept { return fewest_; }
   void restore(long available, long fewest) noexcept {
     available_ = available;
@@ -44,6 +52,7 @@ class StoragePool {
   std::size_t firstFree_ = 0;
   long available_ = -1;
   long fewest_ = -1;
+  long taken_ = 0;
 };
 
 }  // namespace wcmps

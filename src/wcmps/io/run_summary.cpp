@@ -52,6 +52,7 @@ void writeRunSummary(const fs::path& dir, const CaseConfig& c, const Solver& sol
       {"dt_last", solver.dt()},
       {"dt_bound_last", std::string(boundName(solver.dtBound()))},
       {"phase_seconds", phases},
+      {"neighbour_list_builds", static_cast<std::int64_t>(solver.listBuilds())},
   };
   const OpenBoundaries& open = solver.boundaries();
   if (open.active()) {

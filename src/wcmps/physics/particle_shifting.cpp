@@ -15,6 +15,7 @@ void shiftParticles(Particles& ps, const NeighbourList& list, const OperatorCons
   const double cap = 0.1 * k.spacing;
   const double scale = diffusion / k.density.n0;
   const bool correctVelocity = settings.correctVelocity;
+  for (auto* a : {&scratch.shiftX, &scratch.shiftY, &scratch.shiftU, &scratch.shiftV}) a->resize(ps.size());
   // Shifts first, from the positions as they are; then all particles move at once.
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {

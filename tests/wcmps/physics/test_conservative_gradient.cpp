@@ -64,7 +64,7 @@ double energyDrift(PressureGradientForm form, int steps, double courant) {
   const double cell = s.k.reLaplacian + kDl;
   auto forces = [&] {
     s.grid.update(s.ps);
-    s.list.build(s.ps, s.grid, cell, 64);
+    s.list.build(s.ps, s.grid, cell);
     s.scratch.resize(s.ps.size());
     numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.97});
     pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = form}, s.scratch);

@@ -77,7 +77,7 @@ double energyDrift(bool slopeDivergence, int steps, double courant) {
   const double cell = s.k.reLaplacian + kDl;
   auto relist = [&] {
     s.grid.update(s.ps);
-    s.list.build(s.ps, s.grid, cell, 64);
+    s.list.build(s.ps, s.grid, cell);
     s.scratch.resize(s.ps.size());
     fillNumberDensity(s);
   };
@@ -143,7 +143,7 @@ TEST(PressureEvolution, SprayHasTheAtmospheresPressure) {
   s.ps.add(Kind::Fluid, Vec2(16 * kDl, 5 * kDl));  // 7 spacings off the block's right edge
   const std::size_t lone = s.ps.size() - 1;
   s.grid.update(s.ps);
-  s.list.build(s.ps, s.grid, s.k.reLaplacian + kDl, 64);
+  s.list.build(s.ps, s.grid, s.k.reLaplacian + kDl);
   s.scratch.resize(s.ps.size());
   fillNumberDensity(s);
   std::vector<double> pOld(s.ps.size(), 5000.0);

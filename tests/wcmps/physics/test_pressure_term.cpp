@@ -92,7 +92,7 @@ TEST(PressureTerm, NormalOnlyWallForceHasNoTangentialPart) {
     NeighbourGrid grid(Box{Vec2(-0.1, -0.1), Vec2(0.1, 0.1)}, k.reLaplacian + kDl);
     grid.update(ps);
     NeighbourList list;
-    list.build(ps, grid, k.reLaplacian + kDl, 64);
+    list.build(ps, grid, k.reLaplacian + kDl);
     Scratch scratch;
     scratch.resize(ps.size());
     for (std::size_t i = 0; i < ps.size(); ++i) ps.p[i] = 1000.0;

@@ -51,7 +51,7 @@ TEST(WallPressure, FittedWallPressureReadsTheFluidsGradient) {
   // The preset's radius (3.5 dl) over three dummy layers, every layer's list built.
   Scene s = makeScene(16, 10, 0.0, true, 0.5 * kDl);
   s.k.reDensity = 3.5 * kDl;
-  s.list.build(s.ps, s.grid, s.grid.cellSize(), 128, true);
+  s.list.build(s.ps, s.grid, s.grid.cellSize(), true);
   const double rho0 = 1000.0, g = 9.81, surface = 10 * kDl;
   // The solid particles within r_e of the fluid (the deepest layer, 4 dl below the first
   // row, has no fluid neighbour), away from the block's ends.
