@@ -22,6 +22,9 @@ target_link_libraries(wcmps
   PUBLIC wcmps_geometry Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Boost::headers
          VTK::CommonCore VTK::CommonDataModel VTK::IOXML
   PRIVATE $<BUILD_INTERFACE:wcmps_warnings>)
+# The sweeps' square roots as one instruction: without this GCC also tests each argument
+# and would call the library to set errno for a negative one (never read; results equal).
+target_compile_options(wcmps PRIVATE -fno-math-errno)
 set_target_properties(wcmps PROPERTIES EXPORT_NAME wcmps)
 
 file(GLOB_RECURSE WCMPS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
