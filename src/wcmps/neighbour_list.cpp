@@ -22,8 +22,10 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
   near2_ = nearRadius * nearRadius;
   const double near2 = (nearRadius + nearSkin) * (nearRadius + nearSkin);
   const double far2 = std::max(near2, (farRadius + farSkin) * (farRadius + farSkin));
+  // One buffer per thread; those of threads no longer used (a run that dropped to fewer,
+  // thread_governor.hpp) are let go.
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
-  if (chunks_.size() < threads) chunks_.resize(threads);
+  chunks_.resize(threads);
   used_.assign(chunks_.size(), 0);
 #pragma omp parallel
   {

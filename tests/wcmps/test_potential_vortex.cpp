@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -41,11 +42,11 @@ std::string circle(double radius) {
   return s.str();
 }
 
-std::string vortexCase(double inner, double outer, double endTime, const std::string& mps) {
+std::string vortexCase(double inner, double outer, double endTime, const std::string& mps, const std::string& time = "") {
   std::ostringstream s;
   s << "name = \"vortex\"\n[particles]\nspacing = " << kDl << "\n[physics]\ngravity = [0.0, 0.0]\nviscosity = 1e-9\n"
     << "[turbulence]\nmodel = \"none\"\nwall_law = false\n[mps]\n" << mps << "\n"
-    << "[eos]\nu_max = " << kInnerSpeed << "\nratio = 10.0\n[time]\nend_time = " << endTime << "\noutput_interval = 0.1\n"
+    << "[eos]\nu_max = " << kInnerSpeed << "\nratio = 10.0\n[time]\nend_time = " << endTime << "\noutput_interval = 0.1\n" << time << "\n"
     << "[[walls]]\nname = \"inner\"\nfluid_side = \"right\"\n" << circle(inner)
     << "[[walls]]\nname = \"outer\"\nfluid_side = \"left\"\n" << circle(outer)
     << "[[fluid]]\nmin = [" << -outer << ", " << -outer << "]\nmax = [" << outer << ", " << outer << "]\nclip_to_walls = true\n";
@@ -72,11 +73,34 @@ VortexReading turnFiveTimes(double inner, const std::string& mps, const char* la
     ps.p[i] = 0.5 * kRho * (kInnerSpeed * kInnerSpeed - ut * ut);  // p(R) = 0
   }
   Solver solver(c, std::move(ps));
+  // The speed over the exact in the first 5 mm of water off the inner wall, the next 5 mm
+  // and the 10 mm after, four times a run: how the inner rows slow (generalized-walls.md,
+  // "The vortex's inner rows").
+  double nextProfile = 0.25 * c.endTime;
+  auto printProfile = [&] {
+    const Particles& q = solver.particles();
+    double sums[3] = {0.0, 0.0, 0.0};
+    long counts[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (!q.isFluid(i)) continue;
+      const double r = std::hypot(q.x[i], q.y[i]), off = r - inner;
+      const int bin = off < 0.005 ? 0 : off < 0.01 ? 1 : off < 0.02 ? 2 : -1;
+      if (bin < 0) continue;
+      sums[bin] += (-q.u[i] * q.y[i] + q.v[i] * q.x[i]) / r / (gamma / (2.0 * std::numbers::pi * r));
+      ++counts[bin];
+    }
+    std::printf("  t = %.3f s: u / exact %.3f (first 5 mm), %.3f (next 5 mm), %.3f (10-20 mm)\n", solver.time(),
+                sums[0] / std::max(1L, counts[0]), sums[1] / std::max(1L, counts[1]), sums[2] / std::max(1L, counts[2]));
+  };
   while (solver.time() < c.endTime) {
     const auto bad = solver.step();
     if (bad) {
       ADD_FAILURE() << label << ": unstable at t = " << bad->time << " s: " << bad->reason;
       return {};
+    }
+    if (solver.time() >= nextProfile) {
+      printProfile();
+      nextProfile += 0.25 * c.endTime;
     }
   }
   VortexReading v;
@@ -131,6 +155,46 @@ void expectGeneralizedKeepsTheVortex(const VortexReading& g) {
   EXPECT_NEAR(g.firstRowGap, 0.5, 0.15) << "generalized walls: first row off the inner wall line, in dl";
 }
 
+// Solid-body rotation in the annulus of the crest's radius: u_theta = Omega r, 1 m/s at
+// the outer wall, p = rho Omega^2 (r^2 - R^2) / 2. No shear: only the walls and the time
+// integration can change its angular momentum. The fraction lost in one turn of the outer
+// wall at Courant number `courant`, the walls' force along their normal (no torque on a
+// circle).
+double rigidRotationLoss(double courant) {
+  const double inner = 2.4 * 2.1 * kDl, outer = inner + kWaterRows * kDl, omega = kInnerSpeed / outer;
+  const double turn = 2.0 * std::numbers::pi / omega;
+  const CaseConfig c = loadCaseText(vortexCase(inner, outer, turn, kFitted + "\nwall_force = \"normal\"",
+                                               "courant = " + std::to_string(courant)),
+                                    "rotation.toml");
+  Particles ps = buildParticles(c);
+  auto momentum = [](const Particles& q) {
+    double l = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.isFluid(i)) l += q.x[i] * q.v[i] - q.y[i] * q.u[i];
+    return l;
+  };
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i)) continue;
+    const double r = std::hypot(ps.x[i], ps.y[i]);
+    ps.u[i] = -omega * ps.y[i];
+    ps.v[i] = omega * ps.x[i];
+    ps.p[i] = 0.5 * kRho * omega * omega * (r * r - inner * inner);
+  }
+  const double before = momentum(ps);
+  Solver solver(c, std::move(ps));
+  while (solver.time() < c.endTime) {
+    const auto bad = solver.step();
+    if (bad) {
+      ADD_FAILURE() << "rotation at Courant " << courant << ": unstable at t = " << bad->time << " s: " << bad->reason;
+      return 1.0;
+    }
+  }
+  const double loss = 1.0 - momentum(solver.particles()) / before;
+  std::printf("[ solid-body rotation, Courant %.3g ] one turn of the outer wall: angular momentum %+.3f %%\n", courant,
+              -100.0 * loss);
+  return loss;
+}
+
 }  // namespace
 
 TEST(PotentialVortex, InnerRadiusOfTheDefaultKernel) {
@@ -156,4 +220,16 @@ TEST(PotentialVortex, WideInnerRadius) { expectGeneralizedKeepsTheVortex(turnFiv
 // the core's, as the generalized walls'; the first row 0.68 / 0.60 / 0.64 dl off the wall).
 TEST(PotentialVortex, FittedWallPressureAtTheCrestRadius) {
   expectGeneralizedKeepsTheVortex(turnFiveTimes(2.4 * 2.1 * kDl, kFitted, "fitted"));
+}
+
+// What the rotation loses is the time integrator's: method §3's predictor-corrector takes the
+// pressure force at the predicted positions r* = r + dt u* and then moves the particles by
+// dt^2 times it, a step that is not symplectic and changes a rotating pair's angular momentum
+// by -dt^2 u_ij x F_ij; so the loss is first order in dt (generalized-walls.md, "The vortex's
+// inner rows"). A wall that dragged the water would lose the same at any dt.
+TEST(RigidRotation, AngularMomentumLossIsFirstOrderInTheTimeStep) {
+  const double full = rigidRotationLoss(0.5), half = rigidRotationLoss(0.25);
+  EXPECT_GT(full, 0.0);
+  EXPECT_LT(full, 0.02) << "per turn of the outer wall";
+  EXPECT_NEAR(half / full, 0.5, 0.12);
 }
