@@ -11,7 +11,7 @@ namespace wcmps {
 
 struct EquationOfState {
   double rho0 = 1000.0;  // kg/m^3
-  double c0 = 10.0;      // m/s
+  double c0 = 0.0;       // m/s; no default: a case gives it (eos.c0, or eos.u_max times eos.ratio)
   double gamma = 7.0;
   bool clampNegative = true;  // tension clipped to zero, the usual WC-MPS choice
   double tensionFloor = 0.0;  // Pa, > 0: tension (when kept) limited to -tensionFloor

@@ -24,6 +24,7 @@ TEST(EquationOfState, TaitWithGammaSeven) {
 
 TEST(EquationOfState, TensionFloorLimitsThePressure) {
   EquationOfState eos;
+  eos.c0 = 10.0;
   eos.clampNegative = false;
   eos.tensionFloor = 150.0;
   EXPECT_DOUBLE_EQ(eos.pressure(0.9, 1.0), -150.0);

@@ -16,6 +16,7 @@ TEST(FreeSurface, AsymmetryTestKeepsADeficientRowByTheWallInTheWater) {
   // asymmetry test does not. The top row is flagged by both.
   test::Scene s = test::makeScene(16, 8, 0.0, true, 0.7 * kDl);
   EquationOfState eos;
+  eos.c0 = 10.0;
   for (const double asymmetry : {0.0, 0.2}) {
     numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.97, .surfaceAsymmetry = asymmetry});
     int bottom = 0, bottomFlagged = 0, top = 0, topFlagged = 0;

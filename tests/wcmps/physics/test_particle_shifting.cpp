@@ -35,6 +35,7 @@ double interiorSpread(const test::Scene& s, int n, int m) {
 // particle flagged surface shifts only along the surface.
 void numberDensity(test::Scene& s) {
   EquationOfState eos;
+  eos.c0 = 10.0;
   numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.8});
 }
 

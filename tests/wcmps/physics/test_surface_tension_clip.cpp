@@ -11,6 +11,7 @@ using namespace wcmps;
 TEST(SurfaceTensionClip, TensionIsClippedOnlyNearTheSurface) {
   test::Scene s = test::makeScene(12, 12, 0.0, false);
   EquationOfState eos;
+  eos.c0 = 10.0;
   eos.clampNegative = false;
   numberDensityAndPressure(s.ps, s.list, s.k, eos, PressureSettings{.beta = 0.97});
   for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.p[i] = -100.0;  // every particle in tension
