@@ -27,14 +27,6 @@ PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
   return {c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity, c.volumeRelaxation};
 }
 
-WallExtension wallExtension(WallPressure w) {
-  switch (w) {
-    case WallPressure::Generalized: return WallExtension::Acceleration;
-    case WallPressure::Fitted: return WallExtension::Fit;
-    default: return WallExtension::Hydrostatic;
-  }
-}
-
 class PhaseTimer {
  public:
   PhaseTimer(double& total) : total_(total), start_(omp_get_wtime()) {}
@@ -191,9 +183,9 @@ void Solver::numberDensityAndPressure(double dt) {
     evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld);
   }
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
-  if (config_.wallPressure != WallPressure::Eos)
+  if (const auto extension = wallExtensionOf(config_.wallPressure))
     extrapolateWallPressure(particles_, neighbours_, constants_, config_.density, config_.gravity, config_.eos.clampNegative,
-                            wallExtension(config_.wallPressure));
+                            *extension);
   runMaxDensityError_ = std::max(runMaxDensityError_, maxDensityError_);
 }
 

@@ -13,6 +13,7 @@
 #include "wcmps/operator_constants.hpp"
 #include "wcmps/physics/eos.hpp"
 #include "wcmps/physics/pressure_settings.hpp"
+#include "wcmps/physics/wall_pressure.hpp"
 #include "wcmps/physics/wall_law.hpp"
 #include "wcmps/time_step.hpp"
 #include "wcmps/wall_spec.hpp"
@@ -47,6 +48,17 @@ enum class WallLayout { Geometry, BedLine };
 //  Fitted: every solid layer too, from a linear fit to the fluid's pressures around it
 //    (physics/wall_pressure.hpp).
 enum class WallPressure { Eos, Extrapolated, Generalized, Fitted };
+
+// The extrapolation each wall pressure but the EOS's runs every step.
+[[nodiscard]] constexpr std::optional<WallExtension> wallExtensionOf(WallPressure w) noexcept {
+  switch (w) {
+    case WallPressure::Eos: return std::nullopt;
+    case WallPressure::Extrapolated: return WallExtension::Hydrostatic;
+    case WallPressure::Generalized: return WallExtension::Acceleration;
+    case WallPressure::Fitted: return WallExtension::Fit;
+  }
+  return std::nullopt;
+}
 
 // Negative pressure from the equation of state (20).
 //  Zero: clipped to zero everywhere (the paper's WC-MPS).

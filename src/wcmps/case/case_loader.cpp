@@ -91,7 +91,8 @@ void readMps(TableReader t, CaseConfig& c) {
   c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Fitted : kDefaults.wallPressure,
                           {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated},
                            {"generalized", WallPressure::Generalized}, {"fitted", WallPressure::Fitted}});
-  c.pressure.dummyPressure = c.wallPressure == WallPressure::Generalized || c.wallPressure == WallPressure::Fitted;
+  const auto extension = wallExtensionOf(c.wallPressure);
+  c.pressure.dummyPressure = extension && carriesEveryLayer(*extension);
   c.pressure.form = choice(t, "pressure_gradient", paper ? PressureGradientForm::Symmetric : kDefaults.pressure.form,
                           {{"symmetric", PressureGradientForm::Symmetric},
                            {"min", PressureGradientForm::Minimum},

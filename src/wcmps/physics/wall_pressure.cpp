@@ -46,7 +46,7 @@ void extrapolateWallPressure(Particles& ps, const NeighbourList& list, const Ope
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double gx = gravity.x(), gy = gravity.y();
   const double l2 = kFitSpread * kFitSpread * k.spacing * k.spacing;
-  const bool everyLayer = extension != WallExtension::Hydrostatic;
+  const bool everyLayer = carriesEveryLayer(extension);
   withKernel(k.shape, [&](auto kernel) {
     using Weight = decltype(kernel);
 #pragma omp parallel for schedule(static)

@@ -43,6 +43,9 @@ enum class WallExtension {
   Fit,           // every solid layer, the regularized linear fit
 };
 
+// Whether the dummy layers carry a pressure too (and then enter the pressure gradient).
+[[nodiscard]] constexpr bool carriesEveryLayer(WallExtension e) noexcept { return e != WallExtension::Hydrostatic; }
+
 // Overwrites p of the solid particles as `extension` says (above; every layer but the
 // hydrostatic one needs the dummy particles' neighbour lists: NeighbourList::build).
 // Tension clipped to zero when clampNegative.
