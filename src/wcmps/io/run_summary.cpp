@@ -53,6 +53,7 @@ void writeRunSummary(const fs::path& dir, const CaseConfig& c, const Solver& sol
       {"dt_bound_last", std::string(boundName(solver.dtBound()))},
       {"phase_seconds", phases},
       {"neighbour_list_builds", static_cast<std::int64_t>(solver.listBuilds())},
+      {"neighbour_list_misses", static_cast<std::int64_t>(solver.listMarginMisses())},
   };
   const OpenBoundaries& open = solver.boundaries();
   if (open.active()) {
