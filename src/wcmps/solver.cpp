@@ -115,7 +115,7 @@ void Solver::updateNeighbours() {
     builtY_[k] = static_cast<float>(particles_.y[k]);
     largest = std::max({largest, std::abs(particles_.x[k]), std::abs(particles_.y[k])});
   }
-  // Half an ulp of the largest coordinate in each of x and y.
+  // One ulp of the largest coordinate: more than x's and y's rounding (half an ulp each) together.
   builtRounding_ = largest * std::numeric_limits<float>::epsilon();
   drift_ = 0.0;
   listsStale_ = false;
