@@ -59,6 +59,20 @@ struct VortexReading {
   double firstRowGap = 0.0;       // mean distance of the first row from the inner wall line, dl
 };
 
+// Steps `solver` to endTime, calling onStep() after each step; false, with a failure
+// named by `label`, if it went unstable.
+template <class OnStep>
+bool runToTheEnd(Solver& solver, double endTime, const std::string& label, OnStep&& onStep) {
+  while (solver.time() < endTime) {
+    if (const auto bad = solver.step()) {
+      ADD_FAILURE() << label << ": unstable at t = " << bad->time << " s: " << bad->reason;
+      return false;
+    }
+    onStep();
+  }
+  return true;
+}
+
 VortexReading turnFiveTimes(double inner, const std::string& mps, const char* label) {
   const double outer = inner + kWaterRows * kDl;
   const double turn = 2.0 * std::numbers::pi * inner / kInnerSpeed;
@@ -92,17 +106,12 @@ VortexReading turnFiveTimes(double inner, const std::string& mps, const char* la
     std::printf("  t = %.3f s: u / exact %.3f (first 5 mm), %.3f (next 5 mm), %.3f (10-20 mm)\n", solver.time(),
                 sums[0] / std::max(1L, counts[0]), sums[1] / std::max(1L, counts[1]), sums[2] / std::max(1L, counts[2]));
   };
-  while (solver.time() < c.endTime) {
-    const auto bad = solver.step();
-    if (bad) {
-      ADD_FAILURE() << label << ": unstable at t = " << bad->time << " s: " << bad->reason;
-      return {};
-    }
-    if (solver.time() >= nextProfile) {
-      printProfile();
-      nextProfile += 0.25 * c.endTime;
-    }
-  }
+  const bool ran = runToTheEnd(solver, c.endTime, label, [&] {
+    if (solver.time() < nextProfile) return;
+    printProfile();
+    nextProfile += 0.25 * c.endTime;
+  });
+  if (!ran) return {};
   VortexReading v;
   double head = 0.0, coreHead = 0.0, circulation = 0.0, gap = 0.0;
   double innerSpeed = 0.0, innerPressure = 0.0, coreSpeed = 0.0, corePressure = 0.0;
@@ -182,13 +191,7 @@ double rigidRotationLoss(double courant) {
   }
   const double before = momentum(ps);
   Solver solver(c, std::move(ps));
-  while (solver.time() < c.endTime) {
-    const auto bad = solver.step();
-    if (bad) {
-      ADD_FAILURE() << "rotation at Courant " << courant << ": unstable at t = " << bad->time << " s: " << bad->reason;
-      return 1.0;
-    }
-  }
+  if (!runToTheEnd(solver, c.endTime, "rotation at Courant " + std::to_string(courant), [] {})) return 1.0;
   const double loss = 1.0 - momentum(solver.particles()) / before;
   std::printf("[ solid-body rotation, Courant %.3g ] one turn of the outer wall: angular momentum %+.3f %%\n", courant,
               -100.0 * loss);
