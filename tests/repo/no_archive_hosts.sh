@@ -9,6 +9,8 @@
 #   tests/repo/no_archive_hosts.sh [REPO]     exit 0 clean, 1 hits (listed), 77 not a git checkout
 #   tests/repo/no_archive_hosts.sh --self-test   the check catches the lines it is meant to
 set -uo pipefail
+# shellcheck source-path=SCRIPTDIR source=lib/planted_lines.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib/planted_lines.sh"
 
 this=tests/repo/no_archive_hosts.sh
 patterns=(
@@ -43,11 +45,8 @@ check() {
 }
 
 self_test() {
-  local tmp rc
-  tmp=$(mktemp -d) || return 1
-  trap 'rm -rf "$tmp"' RETURN
-  git -C "$tmp" init -q && git -C "$tmp" config user.email t@t && git -C "$tmp" config user.name t
   # The line of scripts/deps before it read the machine's sources, and its kin: each must be caught.
+  # shellcheck disable=SC2034  # both arrays are read by name (planted_lines.sh)
   local bad=(
     '      "Types: deb-src" "URIs: http://deb.debian.org/debian" "Suites: bookworm" "Components: main" \'
     'URIs: https://mirror.example.net/debian'
@@ -56,6 +55,7 @@ self_test() {
     'the archive at ftp.de.debian.org'
     'deb http://archive.ubuntu.com/ubuntu jammy main'
   )
+  # shellcheck disable=SC2034
   local good=(
     'stanza=$(debian_src_stanza) || exit 1'
     'printf "URIs: %s\n" "$uri"'
@@ -64,25 +64,7 @@ self_test() {
     'see https://www.openfoam.com and https://cmake.org/cmake/help/latest/'
     'python3-vtk9 (a debian package)'
   )
-  local i
-  printf '%s\n' "${good[@]}" >"$tmp/good.txt"
-  git -C "$tmp" add good.txt
-  check "$tmp" >/dev/null; rc=$?
-  [[ $rc -eq 0 ]] || { echo "self-test FAILED: clean lines flagged (exit $rc)"; check "$tmp"; return 1; }
-  for i in "${!bad[@]}"; do
-    printf '%s\n' "${bad[$i]}" >"$tmp/bad$i.txt"
-    git -C "$tmp" add "bad$i.txt"
-  done
-  local report
-  report=$(check "$tmp"); rc=$?
-  [[ $rc -eq 1 ]] || { echo "self-test FAILED: exit $rc on the planted lines"; echo "$report"; return 1; }
-  for i in "${!bad[@]}"; do
-    grep -q "bad$i.txt:1:" <<<"$report" || { echo "self-test FAILED: not caught: ${bad[$i]}"; return 1; }
-  done
-  rm -rf "$tmp/notgit" && mkdir "$tmp/notgit"
-  check "$tmp/notgit" >/dev/null; rc=$?
-  [[ $rc -eq 77 ]] || { echo "self-test FAILED: a folder inside a checkout but not its top gave exit $rc, not 77"; return 1; }
-  echo "ok: the check catches all ${#bad[@]} planted lines, passes ${#good[@]} clean lines, skips a non-checkout"
+  planted_lines_self_test lines good bad
 }
 
 if [[ "${1:-}" == "--self-test" ]]; then self_test; exit $?; fi

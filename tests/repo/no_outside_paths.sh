@@ -8,6 +8,8 @@
 #   tests/repo/no_outside_paths.sh [REPO]     exit 0 clean, 1 hits (listed), 77 not a git checkout
 #   tests/repo/no_outside_paths.sh --self-test   the check catches the paths it is meant to
 set -uo pipefail
+# shellcheck source-path=SCRIPTDIR source=lib/planted_lines.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib/planted_lines.sh"
 
 this=tests/repo/no_outside_paths.sh
 patterns=(
@@ -58,11 +60,8 @@ check() {
 }
 
 self_test() {
-  local tmp rc
-  tmp=$(mktemp -d) || return 1
-  trap 'rm -rf "$tmp"' RETURN
-  git -C "$tmp" init -q && git -C "$tmp" config user.email t@t && git -C "$tmp" config user.name t
   # The lines before issue 14: each must be caught.
+  # shellcheck disable=SC2034  # both arrays are read by name (planted_lines.sh)
   local bad=(
     'file = "/work/shared/reference/wes_upper_nappe_Hd1.csv"'
     '  const fs::path wes = "/home/user/data/nappe.csv";'
@@ -70,6 +69,7 @@ self_test() {
     '// SPEC §4, solid walls'
     'A scratch file in /tmp/run42/out.csv'
   )
+  # shellcheck disable=SC2034
   local good=(
     'file = "refs/wes_upper_nappe_Hd1.csv"'
     'export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}'
@@ -77,25 +77,7 @@ self_test() {
     'results/tmp/x and foamCases/ogee45_H100/constant — relative paths'
     'struct ReferenceSpec spec; // method §4'
   )
-  local i
-  printf '%s\n' "${good[@]}" >"$tmp/good.txt"
-  git -C "$tmp" add good.txt
-  check "$tmp" >/dev/null; rc=$?
-  [[ $rc -eq 0 ]] || { echo "self-test FAILED: clean lines flagged (exit $rc)"; check "$tmp"; return 1; }
-  for i in "${!bad[@]}"; do
-    printf '%s\n' "${bad[$i]}" >"$tmp/bad$i.txt"
-    git -C "$tmp" add "bad$i.txt"
-  done
-  local report
-  report=$(check "$tmp"); rc=$?
-  [[ $rc -eq 1 ]] || { echo "self-test FAILED: exit $rc on the planted paths"; echo "$report"; return 1; }
-  for i in "${!bad[@]}"; do
-    grep -q "bad$i.txt:1:" <<<"$report" || { echo "self-test FAILED: not caught: ${bad[$i]}"; return 1; }
-  done
-  rm -rf "$tmp/notgit" && mkdir "$tmp/notgit"
-  check "$tmp/notgit" >/dev/null; rc=$?
-  [[ $rc -eq 77 ]] || { echo "self-test FAILED: a folder inside a checkout but not its top gave exit $rc, not 77"; return 1; }
-  echo "ok: the check catches all ${#bad[@]} planted paths, passes ${#good[@]} clean lines, skips a non-checkout"
+  planted_lines_self_test paths good bad
 }
 
 if [[ "${1:-}" == "--self-test" ]]; then self_test; exit $?; fi
