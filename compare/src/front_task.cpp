@@ -20,9 +20,7 @@ class FrontTask final : public LineTask {
   SampleRequest request() const override { return {}; }
 
   void add(MethodIndex m, const Method& method, double time, const PointFields& f) override {
-    bool any = false;
-    for (char in : f.inside) any = any || in;
-    if (!any) outsideDomain(ctx_, line_.name, pts_.front(), method);
+    requireSomeInside(ctx_, line_.name, pts_, f, method);
     double s = 0.0;
     double value = kNaN;
     if (lastCrossing(s_, f.fraction, s, kWater)) {
@@ -31,18 +29,13 @@ class FrontTask final : public LineTask {
                      line_.start.y + s / len * (line_.end.y - line_.start.y)};
       value = coordinateOf(line_.coordinate, p, s);
     }
-    series_[m].emplace_back(time, value);
-    used_[m] = true;
+    series_.add(m, time, value);
   }
 
   std::vector<LineResult> finish(const std::vector<double>& times) const override {
     LineResult r = newResult(line_.name, "front", "position",
                              std::string("front position ") + coordinateName(line_.coordinate), "m", "t", "s");
-    r.coord = times;
-    r.x.assign(times.size(), kNaN);
-    r.y.assign(times.size(), kNaN);
-    for (int m = 0; m < 2; ++m)
-      if (used_[m]) r.method[m] = alignSeries(series_[m], times);
+    series_.fill(r, times, kNaN);
     attachReference(r, line_.references);
     return {r};
   }
@@ -52,8 +45,7 @@ class FrontTask final : public LineTask {
   TaskContext ctx_;
   std::vector<Point2> pts_;
   std::vector<double> s_;
-  Series series_[2];
-  bool used_[2] = {false, false};
+  TransientSeries series_;
 };
 
 }  // namespace

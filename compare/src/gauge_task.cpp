@@ -21,24 +21,17 @@ class GaugeTask final : public LineTask {
   SampleRequest request() const override { return {}; }
 
   void add(MethodIndex m, const Method& method, double time, const PointFields& f) override {
-    bool any = false;
-    for (char in : f.inside) any = any || in;
-    if (!any) outsideDomain(ctx_, line_.name, pts_.front(), method);
+    requireSomeInside(ctx_, line_.name, pts_, f, method);
     const auto c = topmostCrossing(heights_, f.fraction, kWater);
     const double depth = c.state == ColumnCrossing::State::Surface ? c.height - line_.bed
                          : c.state == ColumnCrossing::State::Dry   ? 0.0
                                                                    : kNaN;
-    series_[m].emplace_back(time, depth);
-    used_[m] = true;
+    series_.add(m, time, depth);
   }
 
   std::vector<LineResult> finish(const std::vector<double>& times) const override {
     LineResult r = newResult(line_.name, "gauge", "depth", "water depth", "m", "t", "s");
-    r.coord = times;
-    r.x.assign(times.size(), line_.x);
-    r.y.assign(times.size(), kNaN);
-    for (int m = 0; m < 2; ++m)
-      if (used_[m]) r.method[m] = alignSeries(series_[m], times);
+    series_.fill(r, times, line_.x);
     attachReference(r, line_.references);
     return {r};
   }
@@ -48,8 +41,7 @@ class GaugeTask final : public LineTask {
   TaskContext ctx_;
   std::vector<double> heights_;
   std::vector<Point2> pts_;
-  Series series_[2];
-  bool used_[2] = {false, false};
+  TransientSeries series_;
 };
 
 }  // namespace

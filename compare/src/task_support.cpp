@@ -41,6 +41,21 @@ void requireAllInside(const TaskContext& ctx, const std::string& line, const std
     if (!f.inside[i]) outsideDomain(ctx, line, pts[i], m);
 }
 
+void requireSomeInside(const TaskContext& ctx, const std::string& line, const std::vector<Point2>& pts,
+                       const PointFields& f, const Method& m) {
+  for (char in : f.inside)
+    if (in) return;
+  outsideDomain(ctx, line, pts.front(), m);
+}
+
+void TransientSeries::fill(LineResult& r, const std::vector<double>& times, double x) const {
+  r.coord = times;
+  r.x.assign(times.size(), x);
+  r.y.assign(times.size(), kNaN);
+  for (int m = 0; m < 2; ++m)
+    if (used_[m]) r.method[m] = alignSeries(series_[m], times);
+}
+
 LineResult newResult(const std::string& line, const char* kind, const char* quantity, const std::string& label,
                      const char* unit, const char* coordinate, const char* coordinateUnit) {
   return LineResult{.line = line,

@@ -53,6 +53,27 @@ using Series = std::vector<std::pair<double, double>>;  // (time, value), time a
 void requireAllInside(const TaskContext& ctx, const std::string& line, const std::vector<Point2>& pts,
                       const PointFields& f, const Method& m);
 
+// Some point must be inside (transient lines: the front and the gauge sample a line or a
+// column that water may leave; outside the domain altogether is an input error).
+void requireSomeInside(const TaskContext& ctx, const std::string& line, const std::vector<Point2>& pts,
+                       const PointFields& f, const Method& m);
+
+// What a transient line keeps: one value per output time per method, aligned onto the
+// series' time axis when the curve is finished.
+class TransientSeries {
+ public:
+  void add(MethodIndex m, double time, double value) {
+    series_[m].emplace_back(time, value);
+    used_[m] = true;
+  }
+  // Rows at `times`, x fixed (NaN: none), y NaN, each method present aligned onto them.
+  void fill(LineResult& r, const std::vector<double>& times, double x) const;
+
+ private:
+  Series series_[2];
+  bool used_[2] = {false, false};
+};
+
 // A curve with its names filled in and no rows yet. (Built by construction, not
 // assignment: GCC 12 warns falsely (-Wrestrict) on assigning short literals.)
 [[nodiscard]] LineResult newResult(const std::string& line, const char* kind, const char* quantity,
