@@ -78,7 +78,8 @@ enum class DensityModel { Summation, Continuity };
 //  Generalized: the pressure evolved by the continuity equation with its own diffusion and
 //    relaxed to the volume where the kernel is full, generalized walls (every solid layer
 //    carries the fluid's pressure, extended by a linear fit: WallPressure::Fitted), tension
-//    kept to a floor, and the Wendland
+//    kept to a floor with Monaghan's artificial pressure against clumping under it
+//    (PressureSettings::tensileCorrection), and the Wendland
 //    weight over 3.5 dl for every sum (mpsCases/README.md, the [mps] table).
 enum class Scheme { Default, Paper, Generalized };
 

@@ -68,6 +68,7 @@ void readTurbulence(TableReader t, CaseConfig& c) {
 constexpr double kGeneralizedRadius = 3.5;          // r_e / dl of both radii
 constexpr double kGeneralizedTensionFloor = 0.1;    // x rho0 U^2
 constexpr double kGeneralizedVolumeRelaxation = 5.0;  // diffusion times
+constexpr double kGeneralizedTensileCorrection = 0.2;  // epsilon of the artificial pressure
 
 void readMps(TableReader t, CaseConfig& c) {
   // The scheme is a preset: it chooses the defaults of the keys below, each of which
@@ -99,6 +100,9 @@ void readMps(TableReader t, CaseConfig& c) {
                            {"difference", PressureGradientForm::Difference},
                            {"conservative", PressureGradientForm::Conservative}});
   c.pressure.corrected = t.boolean("gradient_correction", kDefaults.pressure.corrected);
+  c.pressure.tensileCorrection =
+      t.number("tensile_correction", generalized ? kGeneralizedTensileCorrection : kDefaults.pressure.tensileCorrection);
+  if (c.pressure.tensileCorrection < 0.0) t.fail("tensile_correction", "must be >= 0 (0: off)");
   c.tension = choice(t, "negative_pressure", generalized ? Tension::Keep : kDefaults.tension,
                      {{"zero", Tension::Zero}, {"keep", Tension::Keep}, {"interior", Tension::Interior}});
   c.eos.clampNegative = c.tension == Tension::Zero;

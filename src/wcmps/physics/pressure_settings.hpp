@@ -25,6 +25,9 @@ struct PressureSettings {
   // mpsCases/README.md, "The wall force").
   bool wallNormalOnly = false;
   bool corrected = false;  // the corrective matrix (below)
+  // epsilon of Monaghan's artificial pressure (`[mps] tensile_correction`;
+  // physics/pressure_term.hpp): 0 off.
+  double tensileCorrection = 0.0;
   // Dummy particles carry a pressure into the gradient as the wall particles do: resolved
   // from `[mps] wall_pressure = "generalized"` (case.hpp), never read from a key of its own.
   bool dummyPressure = false;

@@ -65,19 +65,22 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const bool conservativeForm = form == PressureGradientForm::Conservative;
+  const double epsilon = s.tensileCorrection;
   const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
 
-  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure) {
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile) {
     using Weight = decltype(kernel);
+    const double inverseWeightAtSpacing = 1.0 / Weight::inside(k.spacing * k.spacing, inverseRe);
 #pragma omp parallel for schedule(static)
     for (long il = 0; il < count; ++il) {
       const auto i = static_cast<std::size_t>(il);
       if (!ps.isFluid(i)) continue;
       double pMin = ps.p[i];
       double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
+      double t1x = 0.0, t1y = 0.0, t0x = 0.0, t0y = 0.0;  // the artificial pressure's sums (tensile)
       double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
       // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, inverseWeightAtSpacing = inverseWeightAtSpacing](std::size_t j, double dx, double dy, double r2) {
         if constexpr (!solidPressure) {
           if (ps.kind[j] == Kind::Dummy) return;
         }
@@ -108,12 +111,29 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
           myy += e * dy * dy;
         }
         pMin = std::min(pMin, pj);
+        if constexpr (tensile) {
+          // f^4, f = W(r_ij) / W(dl): Monaghan's (2000) exponent.
+          const double f = Weight::inside(r2, inverseRe) * inverseWeightAtSpacing, f2 = f * f, f4e = f2 * f2 * e;
+          const double rj = std::max(-pj, 0.0);
+          t1x += rj * dx * f4e;
+          t1y += rj * dy * f4e;
+          t0x += dx * f4e;
+          t0y += dy * f4e;
+        }
       });
       // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
+      const double pi = ps.p[i];
       const double pRef = form == PressureGradientForm::Minimum      ? pMin
-                          : form == PressureGradientForm::Difference ? ps.p[i]
-                                                                     : -ps.p[i];
-      const double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
+                          : form == PressureGradientForm::Difference ? pi
+                                                                     : -pi;
+      double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
+      if constexpr (tensile) {
+        // (R_i + R_j) f_ij^4, R = epsilon max(-p, 0): repulsive, and felt only by a pair
+        // closer than about dl (f^4 falls off fast beyond it).
+        const double ri = std::max(-pi, 0.0);
+        gx += epsilon * (t1x + ri * t0x);
+        gy += epsilon * (t1y + ri * t0y);
+      }
       scratch.px[i] = scale * gx;
       scratch.py[i] = scale * gy;
       if constexpr (correct) {
@@ -127,7 +147,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         }
       }
     }
-  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly, s.dummyPressure); });
+  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly, s.dummyPressure, epsilon > 0.0); });
 }
 
 }  // namespace wcmps

@@ -18,6 +18,15 @@
 // 22 % of its energy in 0.4 acoustic times at either time step
 // (tests/wcmps/physics/test_conservative_gradient.cpp); in a flow that energy is particle noise,
 // which the viscous terms and the walls then take out of the mean flow.
+// [project] Artificial pressure (`[mps] tensile_correction = epsilon`, Monaghan 2000): each
+// pair term gains (R_i + R_j) f_ij^4 in the pair sum's place, R = epsilon max(-p, 0),
+// f = W(r_ij) / W(dl); a repulsion felt only where a particle under tension comes closer
+// than about a spacing to another, wall and dummy particles included, and which cancels on
+// a regular lattice. Why: the pressure-carrying walls and the kept tension of the
+// generalized preset let two particles at -450 and -270 Pa close in to 0.1 dl beside the 60
+// degree ogee's face (the Wendland weight's slope vanishes at r = 0, so nothing stops them)
+// until one leaves at 54 m/s. How large epsilon must be depends on the kernel's width:
+// tests/wcmps/physics/test_pressure_term.cpp.
 // [project] Wall force "normal" (`[mps] wall_force`): a wall particle's term keeps only
 // the part of r_ij along the wall's normal at j, so a wall pushes the water off but
 // never along. Why: a row sliding over the wall lattice meets a tangential force that

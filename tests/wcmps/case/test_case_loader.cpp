@@ -109,6 +109,7 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
       {"mps.density_diffusion", c.densityDiffusion},
       {"mps.volume_relaxation", c.volumeRelaxation},
       {"mps.shifting_coefficient", c.shiftingCoefficient},
+      {"mps.tensile_correction", c.pressure.tensileCorrection},
       {"mps.wall_subdivision", static_cast<double>(c.wallSubdivision)},
       {"eos.ratio", c.eos.c0 / *c.uMax},
       {"eos.gamma", c.eos.gamma},

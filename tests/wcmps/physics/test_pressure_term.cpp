@@ -145,3 +145,39 @@ TEST(PressureTerm, SubdividedWallFillsTheKernelAsTheLatticeDoes) {
     EXPECT_LT(max - min, 0.5 * (max1 - min1)) << "subdivision " << subdivision;
   }
 }
+
+TEST(PressureTerm, ArtificialPressurePushesAParticleUnderTensionBackFromItsNeighbour) {
+  // Monaghan 2000: under uniform tension the pair sum pulls a particle displaced towards a
+  // neighbour on towards it (the tensile instability); (R_i + R_j) f^4, R = epsilon |p|,
+  // pushes it back. On the undisturbed lattice the correction cancels by symmetry. With
+  // epsilon = 0.5 it restores at every displacement up to 0.8 dl for the MPS weight over
+  // 2.1 dl and the Wendland weight over 3.5 dl (0.2, Monaghan's value for kernels about a
+  // spacing wide, restores the first, and the second by about as much as the pair sum
+  // pulls: neutral).
+  for (const auto [shape, re] : {std::pair{KernelShape::Mps, 2.1}, std::pair{KernelShape::Wendland, 3.5}})
+    for (const auto form : {PressureGradientForm::Symmetric, PressureGradientForm::Conservative}) {
+      SCOPED_TRACE(re);
+      Scene s = makeScene(14, 14, 0.0, false);
+      s.k.shape = shape;
+      s.k.reDensity = re * kDl;
+      s.k.density = latticeConstants(kDl, s.k.reDensity, shape);
+      const double rho0 = 1000.0;
+      std::size_t centre = 0;
+      for (std::size_t i = 0; i < s.ps.size(); ++i)
+        if ((s.ps.position(i) - Vec2(6.0 * kDl, 6.0 * kDl)).norm() < 0.1 * kDl) centre = i;
+      std::fill(s.ps.p.begin(), s.ps.p.end(), -1000.0);
+      auto acceleration = [&](double epsilon) {
+        pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = form, .tensileCorrection = epsilon}, s.scratch);
+        return Vec2(s.scratch.px[centre], s.scratch.py[centre]);
+      };
+      EXPECT_LT(acceleration(0.5).norm(), 1e-9);
+      const double x0 = s.ps.x[centre];
+      for (const double towards : {0.1, 0.2, 0.4, 0.6, 0.8}) {  // towards the neighbour at +dl
+        s.ps.x[centre] = x0 + towards * kDl;
+        const Vec2 plain = acceleration(0.0), corrected = acceleration(0.5);
+        EXPECT_GT(plain.x(), 0.0) << towards << " dl: the pair sum under tension should pull towards the neighbour";
+        EXPECT_LT(corrected.x(), 0.0) << towards << " dl: the artificial pressure should push back";
+        EXPECT_NEAR(corrected.y(), 0.0, 1e-9);
+      }
+    }
+}
