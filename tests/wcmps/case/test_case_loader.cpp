@@ -92,6 +92,25 @@ TEST(CaseDefaults, TheReadmePrintsTheLoadersDefaults) {
   }
 }
 
+// The generalized preset's numbers: every "(generalized: X)" of the [mps] table is the value
+// the loader sets with `scheme = "generalized"`.
+TEST(CaseDefaults, TheReadmePrintsTheGeneralizedPresetsNumbers) {
+  const auto readme = readmeDefaults();
+  const CaseConfig c = loadCaseText(kMinimalCase + "[mps]\nscheme = \"generalized\"\n", "minimal.toml");
+  const std::map<std::string, double> numbers = {
+      {"mps.re_number_density", c.reDensity},   {"mps.re_laplacian", c.reLaplacian},
+      {"mps.tension_floor", c.tensionFloorFraction}, {"mps.volume_relaxation", c.volumeRelaxation},
+      {"mps.tensile_correction", c.pressure.tensileCorrection},
+  };
+  for (const auto& [key, value] : numbers) {
+    ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
+    const std::string& cell = readme.at(key);
+    const auto at = cell.find("generalized: ");
+    ASSERT_NE(at, std::string::npos) << key << ": README gives no generalized value: " << cell;
+    EXPECT_DOUBLE_EQ(value, leadingNumber(cell.substr(at + 13))) << key;
+  }
+}
+
 // The [physics], [turbulence], [mps] and [eos] keys a case leaves out: a case with only
 // what the loader requires.
 TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
