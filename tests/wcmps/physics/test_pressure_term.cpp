@@ -162,9 +162,10 @@ TEST(PressureTerm, ArtificialPressurePushesAParticleUnderTensionBackFromItsNeigh
       s.k.reDensity = re * kDl;
       s.k.density = latticeConstants(kDl, s.k.reDensity, shape);
       const double rho0 = 1000.0;
-      std::size_t centre = 0;
+      std::size_t centre = s.ps.size();
       for (std::size_t i = 0; i < s.ps.size(); ++i)
         if ((s.ps.position(i) - Vec2(6.0 * kDl, 6.0 * kDl)).norm() < 0.1 * kDl) centre = i;
+      ASSERT_LT(centre, s.ps.size()) << "no particle at the lattice's centre";
       std::fill(s.ps.p.begin(), s.ps.p.end(), -1000.0);
       auto acceleration = [&](double epsilon) {
         pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = form, .tensileCorrection = epsilon}, s.scratch);
