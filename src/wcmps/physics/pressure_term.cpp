@@ -76,6 +76,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       const auto i = static_cast<std::size_t>(il);
       if (!ps.isFluid(i)) continue;
       double pMin = ps.p[i];
+      const bool iUnderTension = ps.p[i] < 0.0;
       double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
       double t1x = 0.0, t1y = 0.0, t0x = 0.0, t0y = 0.0;  // the artificial pressure's sums (tensile)
       double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
@@ -112,13 +113,17 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         }
         pMin = std::min(pMin, pj);
         if constexpr (tensile) {
-          // f^4, f = W(r_ij) / W(dl): Monaghan's (2000) exponent.
-          const double f = Weight::inside(r2, inverseRe) * inverseWeightAtSpacing, f2 = f * f, f4e = f2 * f2 * e;
-          const double rj = std::max(-pj, 0.0);
-          t1x += rj * dx * f4e;
-          t1y += rj * dy * f4e;
-          t0x += dx * f4e;
-          t0y += dy * f4e;
+          // A pair with neither particle under tension adds nothing the sums are read for
+          // (t0 counts only times R_i): skipped, which saves its weight.
+          if (iUnderTension || pj < 0.0) {
+            // f^4, f = W(r_ij) / W(dl): Monaghan's (2000) exponent.
+            const double f = Weight::inside(r2, inverseRe) * inverseWeightAtSpacing, f2 = f * f, f4e = f2 * f2 * e;
+            const double rj = std::max(-pj, 0.0);
+            t1x += rj * dx * f4e;
+            t1y += rj * dy * f4e;
+            t0x += dx * f4e;
+            t0y += dy * f4e;
+          }
         }
       });
       // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
