@@ -151,7 +151,7 @@ double Solver::pairMargin() const {
 void Solver::predict() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Prediction)]);
   flow_.viscosity = computeEffectiveViscosity(particles_, neighbours_, constants_, viscosity_, scratch_);
-  viscousAcceleration(particles_, neighbours_, constants_, viscosity_, scratch_);
+  viscousAcceleration(particles_, neighbours_, constants_, viscosity_, dt_.dt, scratch_);
   const auto count = static_cast<long>(grid_.activeCount());
   const double dt = dt_.dt, gx = config_.gravity.x(), gy = config_.gravity.y();
   Particles& ps = particles_;

@@ -48,7 +48,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
 }
 
 void viscousAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                         const ViscositySettings& s, Scratch& scratch) {
+                         const ViscositySettings& s, double dt, Scratch& scratch) {
   const auto count = static_cast<long>(list.count());
   const double scale = 2.0 * kDimensions / (k.laplacian.lambda * k.laplacian.n0);
   const double re = k.reLaplacian, re2 = re * re, inverseRe = 1.0 / re, dl = k.spacing;
@@ -87,8 +87,11 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
       if (y > 0.0 && fromParticle < 1.5 * dl) {
         const double tx = -ny, ty = nx;
         const double ut = ui * tx + vi * ty;
-        const double uTau = s.wallLaw.frictionVelocity(std::abs(ut), y, s.molecular);
-        const double shear = -std::copysign(uTau * uTau / dl, ut);
+        const double speed = std::abs(ut);
+        const double uTau = s.wallLaw.frictionVelocity(speed, y, s.molecular);
+        // -gamma u_t over the step with gamma held (viscous_term.hpp).
+        const double gamma = speed > 0.0 ? uTau * uTau / (speed * dl) : 0.0;
+        const double shear = dt > 0.0 ? ut * std::expm1(-gamma * dt) / dt : -gamma * ut;
         ax = scale * fx + shear * tx;
         ay = scale * fy + shear * ty;
       }

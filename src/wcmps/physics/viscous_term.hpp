@@ -12,6 +12,13 @@
 // the force tau_w dl on a particle of volume dl^2, t the wall tangent. The law's y is
 // the distance to the wall line: to the wall particle less wallDepth (dl/2 in the
 // Geometry layout, where the first row sits dl/2 from the wall line).
+// The shear is a drag -gamma u_t, gamma = u_tau^2 / (|u_t| dl), and is taken over the step
+// exactly with gamma held: u_t becomes u_t exp(-gamma dt), i.e.
+//   a = -(u_t / dt) (1 - exp(-gamma dt)) t,
+// which is the explicit shear wherever gamma dt is small (the first row, 1e-4) and never
+// turns the particle back. Why: in the sublayer gamma = nu / (y dl) has no bound as a
+// particle nears the wall line; the explicit shear then reversed one on the 60 degree ogee's
+// apron from 3.8 to -29 m/s in a single step (y about 2e-9 m, gamma dt 9).
 #pragma once
 
 #include "wcmps/physics/wall_law.hpp"
@@ -34,8 +41,9 @@ struct ViscositySettings {
 double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                                  const ViscositySettings& s, Scratch& scratch);
 
-// Fills scratch.ax/ay with the viscous acceleration of every fluid particle.
+// Fills scratch.ax/ay with the viscous acceleration of every fluid particle over a step
+// of dt (the wall law's shear is integrated over it; above).
 void viscousAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                         const ViscositySettings& s, Scratch& scratch);
+                         const ViscositySettings& s, double dt, Scratch& scratch);
 
 }  // namespace wcmps
