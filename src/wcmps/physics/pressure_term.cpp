@@ -75,8 +75,9 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
     for (long il = 0; il < count; ++il) {
       const auto i = static_cast<std::size_t>(il);
       if (!ps.isFluid(i)) continue;
-      double pMin = ps.p[i];
-      const bool iUnderTension = ps.p[i] < 0.0;
+      const double pi = ps.p[i];
+      const double ri = std::max(-pi, 0.0);  // R_i / epsilon of the artificial pressure (tensile)
+      double pMin = pi;
       double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
       double t1x = 0.0, t1y = 0.0, t0x = 0.0, t0y = 0.0;  // the artificial pressure's sums (tensile)
       double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
@@ -115,7 +116,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         if constexpr (tensile) {
           // A pair with neither particle under tension adds nothing the sums are read for
           // (t0 counts only times R_i): skipped, which saves its weight.
-          if (iUnderTension || pj < 0.0) {
+          if (ri > 0.0 || pj < 0.0) {
             // f^4, f = W(r_ij) / W(dl): Monaghan's (2000) exponent.
             const double f = Weight::inside(r2, inverseRe) * inverseWeightAtSpacing, f2 = f * f, f4e = f2 * f2 * e;
             const double rj = std::max(-pj, 0.0);
@@ -127,7 +128,6 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         }
       });
       // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
-      const double pi = ps.p[i];
       const double pRef = form == PressureGradientForm::Minimum      ? pMin
                           : form == PressureGradientForm::Difference ? pi
                                                                      : -pi;
@@ -135,7 +135,6 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       if constexpr (tensile) {
         // (R_i + R_j) f_ij^4, R = epsilon max(-p, 0): repulsive, and felt only by a pair
         // closer than about dl (f^4 falls off fast beyond it).
-        const double ri = std::max(-pi, 0.0);
         gx += epsilon * (t1x + ri * t0x);
         gy += epsilon * (t1y + ri * t0y);
       }

@@ -34,7 +34,7 @@ TEST(ViscousTerm, ViscousAccelerationIsNuTimesTheLaplacian) {
         s.ps.v[i] = -0.2 * s.ps.x[i] * s.ps.y[i];
       }  // walls and dummies keep u = 0: no slip
     computeEffectiveViscosity(s.ps, s.list, s.k, visc, s.scratch);
-    viscousAcceleration(s.ps, s.list, s.k, visc, 1e-4, s.scratch);
+    viscousAcceleration(s.ps, s.list, s.k, visc, kDt, s.scratch);
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       if (!s.ps.isFluid(i)) continue;
       EXPECT_DOUBLE_EQ(s.scratch.nuEff[i], visc.molecular);
