@@ -24,7 +24,10 @@ constexpr double kMaxStepSpacings = 0.5;  // the most a particle may move in a s
 constexpr double kListSkin = 0.3;
 
 PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
-  return {c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity, c.volumeRelaxation};
+  PressureEvolutionSettings s{c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity,
+                              c.volumeRelaxation};
+  s.diffusionInterior = c.diffusionInterior;
+  return s;
 }
 
 class PhaseTimer {

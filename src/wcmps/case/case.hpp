@@ -151,6 +151,7 @@ struct CaseConfig {
   int wallSubdivision = 1;          // wall and dummy particles per spacing along a wall
   DensityModel densityModel = DensityModel::Summation;
   double densityDiffusion = 0.1;     // delta of physics/pressure_evolution.hpp
+  bool diffusionInterior = false;    // physics/pressure_evolution.hpp: no diffusion with a free-surface particle
   double volumeRelaxation = 0.0;     // physics/pressure_evolution.hpp: 0 off, else in diffusion times
   bool shifting = false;             // particle_shifting.hpp
   double shiftingCoefficient = 2.0;  // A of particle_shifting.hpp

@@ -120,6 +120,8 @@ void readMps(TableReader t, CaseConfig& c) {
                           {{"summation", DensityModel::Summation}, {"continuity", DensityModel::Continuity}});
   c.densityDiffusion = t.number("density_diffusion", kDefaults.densityDiffusion);
   if (c.densityDiffusion < 0.0) t.fail("density_diffusion", "must be >= 0 (0: no pressure diffusion)");
+  c.diffusionInterior = choice(t, "density_diffusion_reach", kDefaults.diffusionInterior,
+                               {{"all", false}, {"interior", true}});
   c.volumeRelaxation = t.number("volume_relaxation", generalized ? kGeneralizedVolumeRelaxation : kDefaults.volumeRelaxation);
   if (c.volumeRelaxation < 0.0) t.fail("volume_relaxation", "must be >= 0 (0: off; else the relaxation time in diffusion times)");
   // An EOS wall reads its own number density, which a continuity-carried fluid pressure

@@ -44,8 +44,10 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       const double ui = ps.u[i], vi = ps.v[i], pi = pOld[i];
       double divergence = 0.0, laplacian = 0.0;
       bool nearSurface = ps.surface[i] != 0;
+      // diffusionInterior: no diffusion in a pair with a free-surface particle (pressure_evolution.hpp).
+      const bool diffuses = !(s.diffusionInterior && ps.surface[i] != 0);
       // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, rho0 = rho0, gx = gx, gy = gy](std::size_t j, double dx, double dy, double r2) {
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, rho0 = rho0, gx = gx, gy = gy, diffuses = diffuses](std::size_t j, double dx, double dy, double r2) {
         const Kind kj = ps.kind[j];
         if (kj == Kind::Storage) return;
         double w = Weight::inside(r2, inverseRe);
@@ -58,8 +60,9 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         const double du = solid ? -ui : ps.u[j] - ui, dv = solid ? -vi : ps.v[j] - vi;
         divergence += (du * dx + dv * dy) * e;
         if (kj == Kind::Fluid) {
-          laplacian += (pOld[j] - pi - rho0 * (gx * dx + gy * dy)) * w;
-          nearSurface = nearSurface || ps.surface[j] != 0;
+          const bool surfaceNeighbour = ps.surface[j] != 0;
+          if (diffuses && !(s.diffusionInterior && surfaceNeighbour)) laplacian += (pOld[j] - pi - rho0 * (gx * dx + gy * dy)) * w;
+          nearSurface = nearSurface || surfaceNeighbour;
         }
       });
       double rate = -compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian;

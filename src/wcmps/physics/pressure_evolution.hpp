@@ -29,6 +29,13 @@
 // particles have a little more) has the atmosphere's pressure, 0, the free surface's own
 // condition: on the 60 degree ogee, spray particles off the toe carried up to 24 kPa and
 // -0.85 kPa and threw the next particle they met out of the domain.
+// `density_diffusion_reach = "interior"` (diffusionInterior) leaves out of the diffusion every pair
+// with a particle flagged free surface (eq. (22)). Why: a surface particle's kernel is cut, and
+// the pressure that holds it up against gravity through the cut gradient is not the one the
+// hydrostatic pair difference asks of it; the diffusion, over a kernel's width in some
+// hundredths of a second, pulls it there anyway, and the row sinks into the one below with
+// nothing to take it back (docs/validation/generalized-walls.md, "The surface rows sink"). Left
+// to the continuity equation the surface rows keep the pressure of their own arrangement.
 // Why: eq. (20) reads a kernel cut by the free surface as stretched water, so the paper's
 // scheme must clip tension to zero and flag the surface by eq. (22). Water clipped so
 // cannot hold a pressure below the atmosphere's where a convex bed asks for it (the ogee
@@ -54,6 +61,7 @@ struct PressureEvolutionSettings {
   Vec2 gravity = Vec2(0.0, -9.81);
   double volumeRelaxation = 0.0;  // > 0: the interior's pressure relaxed to its volume (above)
   double sprayFraction = 0.5;     // p = 0 where n < sprayFraction n0 (above); 0: never
+  bool diffusionInterior = false;  // the diffusion only between particles not flagged free surface (above)
 };
 
 // p of each fluid particle from pOld (the pressures at the start of the step) advanced

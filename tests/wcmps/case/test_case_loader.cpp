@@ -142,6 +142,7 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
       {"turbulence.wall_law", {!c.wallLaw.enabled, "false"}},
       {"mps.density", {c.densityModel == DensityModel::Summation, "\"summation\""}},
       {"mps.shifting", {!c.shifting, "\"none\""}},
+      {"mps.density_diffusion_reach", {!c.diffusionInterior, "\"all\""}},
       {"mps.wall_pressure", {c.wallPressure == WallPressure::Eos, "\"eos\""}},
       {"mps.wall_force", {!c.pressure.wallNormalOnly, "\"pairwise\""}},
       {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},

@@ -4,6 +4,7 @@
 // gradient's adjoint divergence an inviscid free block keeps its kinetic plus elastic energy;
 // with the MPS divergence beside that gradient it does not.
 #include "wcmps/physics/pressure_evolution.hpp"
+#include "wcmps/physics/free_surface.hpp"
 #include "wcmps/physics/pressure_term.hpp"
 #include "wcmps/operators.hpp"
 
@@ -159,4 +160,37 @@ TEST(PressureEvolution, SprayHasTheAtmospheresPressure) {
     }
   }
   EXPECT_GT(interiorKept, 10);
+}
+
+// density_diffusion_reach = "interior": a block at rest on a wall under its hydrostatic
+// pressure, its top row carrying 200 Pa more. With the diffusion everywhere the top row's
+// excess spreads into the rows below; with it only between particles not flagged free
+// surface, every surface particle keeps what its divergence (zero at rest) gives it.
+TEST(PressureEvolution, InteriorDiffusionLeavesTheSurfaceRowsToTheirOwnDivergence) {
+  test::Scene s = test::makeScene(16, 12, 0.0, true, 0.5 * kDl);
+  const double surface = 12 * kDl, topRow = 11.5 * kDl;
+  std::vector<double> pOld(s.ps.size(), 0.0);
+  fillNumberDensity(s);
+  int flagged = 0;
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    if (!s.ps.isFluid(i)) continue;
+    pOld[i] = 1000.0 * 9.81 * (surface - s.ps.y[i]) + (s.ps.y[i] > topRow - 0.1 * kDl ? 200.0 : 0.0);
+    s.ps.surface[i] = isFreeSurface(s.ps.n[i], s.k.density.n0, 0.97) ? 1 : 0;
+    flagged += s.ps.surface[i];
+  }
+  ASSERT_GT(flagged, 16);  // the top row at least
+  for (const bool interiorOnly : {false, true}) {
+    PressureEvolutionSettings set = settings();
+    set.sprayFraction = 0.0;
+    set.diffusionInterior = interiorOnly;
+    evolvePressure(s.ps, s.list, s.k, set, 1e-3, pOld);
+    double surfaceChange = 0.0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i)
+      if (s.ps.isFluid(i) && s.ps.surface[i] != 0) surfaceChange = std::max(surfaceChange, std::abs(s.ps.p[i] - pOld[i]));
+    if (interiorOnly) {
+      EXPECT_EQ(surfaceChange, 0.0);
+    } else {
+      EXPECT_GT(surfaceChange, 1.0) << "the diffusion everywhere moves the top row's excess";
+    }
+  }
 }
