@@ -24,10 +24,12 @@ constexpr double kMaxStepSpacings = 0.5;  // the most a particle may move in a s
 constexpr double kListSkin = 0.3;
 
 PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
-  PressureEvolutionSettings s{c.eos, c.densityDiffusion, c.pressure.form == PressureGradientForm::Conservative, c.gravity,
-                              c.volumeRelaxation};
-  s.diffusionInterior = c.diffusionInterior;
-  return s;
+  return {.eos = c.eos,
+          .diffusion = c.densityDiffusion,
+          .slopeDivergence = c.pressure.form == PressureGradientForm::Conservative,
+          .gravity = c.gravity,
+          .volumeRelaxation = c.volumeRelaxation,
+          .diffusionInterior = c.diffusionInterior};
 }
 
 class PhaseTimer {
