@@ -87,7 +87,8 @@ BumpReading settleOverBump(double radius, const std::string& mps, const char* la
 }
 
 // The generalized walls with each fluid neighbour's pressure acceleration carrying its
-// pressure into the solid, and the preset itself, whose walls take the fitted extension.
+// pressure into the solid, and the preset itself, whose walls take the fitted extension
+// (measured -0.06 %; -0.93 % with particle_volume = "nominal").
 const std::string kGeneralized = "scheme = \"generalized\"\nwall_pressure = \"generalized\"";
 const std::string kFitted = "scheme = \"generalized\"";
 
@@ -97,7 +98,8 @@ const std::string kFitted = "scheme = \"generalized\"";
 void expectNoGap(const BumpReading& r) { EXPECT_NEAR(r.firstRowGap, 0.5, 0.1) << "first row off the bump, in dl"; }
 
 // Generalized walls (wall_pressure = "generalized"): the rows next to the curved bed carry the
-// hydrostatic pressure within 1 % (measured -0.85 % at R = 2.1 dl, -0.42 % at 5.04 dl).
+// hydrostatic pressure within 1 % (measured +0.13 % at R = 2.1 dl, +0.41 % at 5.04 dl; with
+// every particle at the lattice's volume, particle_volume = "nominal": -0.90 and -0.39 %).
 TEST(BumpTank, GeneralizedWallsSmallBump) {
   const BumpReading r = settleOverBump(2.1 * kDl, kGeneralized, "generalized");
   EXPECT_LT(std::abs(r.pressureError), 0.01);

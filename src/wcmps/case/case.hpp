@@ -79,7 +79,8 @@ enum class DensityModel { Summation, Continuity };
 //    relaxed to the volume where the kernel is full, generalized walls (every solid layer
 //    carries the fluid's pressure, extended by a linear fit: WallPressure::Fitted), tension
 //    kept to a floor with Monaghan's artificial pressure against clumping under it
-//    (PressureSettings::tensileCorrection), and the Wendland
+//    (PressureSettings::tensileCorrection), each particle's volume in the pressure force
+//    at its pressure (PressureSettings::volumeCompressibility), and the Wendland
 //    weight over 3.5 dl for every sum (mpsCases/README.md, the [mps] table).
 enum class Scheme { Default, Paper, Generalized };
 
@@ -152,6 +153,7 @@ struct CaseConfig {
   DensityModel densityModel = DensityModel::Summation;
   double densityDiffusion = 0.1;     // delta of physics/pressure_evolution.hpp
   bool diffusionInterior = false;    // physics/pressure_evolution.hpp: no diffusion with a free-surface particle
+  bool compressedVolumes = false;    // physics/pressure_term.hpp: volumes at their pressure in the pressure force
   double volumeRelaxation = 0.0;     // physics/pressure_evolution.hpp: 0 off, else in diffusion times
   bool shifting = false;             // particle_shifting.hpp
   double shiftingCoefficient = 2.0;  // A of particle_shifting.hpp

@@ -122,6 +122,8 @@ void readMps(TableReader t, CaseConfig& c) {
   if (c.densityDiffusion < 0.0) t.fail("density_diffusion", "must be >= 0 (0: no pressure diffusion)");
   c.diffusionInterior = choice(t, "density_diffusion_reach", kDefaults.diffusionInterior,
                                {{"all", false}, {"interior", true}});
+  c.compressedVolumes =
+      choice(t, "particle_volume", generalized || kDefaults.compressedVolumes, {{"nominal", false}, {"compressed", true}});
   c.volumeRelaxation = t.number("volume_relaxation", generalized ? kGeneralizedVolumeRelaxation : kDefaults.volumeRelaxation);
   if (c.volumeRelaxation < 0.0) t.fail("volume_relaxation", "must be >= 0 (0: off; else the relaxation time in diffusion times)");
   // An EOS wall reads its own number density, which a continuity-carried fluid pressure
@@ -151,6 +153,7 @@ void readEos(TableReader t, CaseConfig& c) {
   } else {
     t.fail("", "give the speed of sound: eos.c0, or eos.u_max (the largest flow speed) and eos.ratio (default 10)");
   }
+  c.pressure.volumeCompressibility = c.compressedVolumes ? 1.0 / (c.eos.rho0 * c.eos.c0 * c.eos.c0) : 0.0;
   t.finish();
 }
 

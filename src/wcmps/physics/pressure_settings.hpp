@@ -31,6 +31,10 @@ struct PressureSettings {
   // Dummy particles carry a pressure into the gradient as the wall particles do: resolved
   // from `[mps] wall_pressure = "generalized"` (case.hpp), never read from a key of its own.
   bool dummyPressure = false;
+  // 1 / (rho0 c0^2) where each particle's volume in the pressure force is its volume at its
+  // pressure, V = V0 / (1 + p / (rho0 c0^2)) (`[mps] particle_volume = "compressed"`,
+  // physics/pressure_term.hpp); 0: every particle at the lattice volume V0.
+  double volumeCompressibility = 0.0;
 };
 
 }  // namespace wcmps

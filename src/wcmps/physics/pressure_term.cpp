@@ -14,6 +14,10 @@ namespace {
 // det of the normalised moment matrix below which the correction is not applied: a
 // particle whose neighbours lie nearly on one line (a corner of a block still has about 0.25).
 constexpr double kMinCorrectionDeterminant = 0.05;
+
+// A particle's volume over the lattice's V0 at pressure p (particle_volume = "compressed"):
+// rho = rho0 + p / c0^2, the density c0 stands for, at fixed mass.
+[[nodiscard]] double volumeAt(double p, double compressibility) noexcept { return 1.0 / (1.0 + p * compressibility); }
 }  // namespace
 
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
@@ -65,10 +69,10 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const bool conservativeForm = form == PressureGradientForm::Conservative;
-  const double epsilon = s.tensileCorrection;
+  const double epsilon = s.tensileCorrection, compressibility = s.volumeCompressibility;
   const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
 
-  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile) {
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile, auto compressed) {
     using Weight = decltype(kernel);
     const double inverseWeightAtSpacing = 1.0 / Weight::inside(k.spacing * k.spacing, inverseRe);
 #pragma omp parallel for schedule(static)
@@ -82,7 +86,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       double t1x = 0.0, t1y = 0.0, t0x = 0.0, t0y = 0.0;  // the artificial pressure's sums (tensile)
       double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
       // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, inverseWeightAtSpacing = inverseWeightAtSpacing](std::size_t j, double dx, double dy, double r2) {
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, inverseWeightAtSpacing = inverseWeightAtSpacing, compressibility = compressibility](std::size_t j, double dx, double dy, double r2) {
         if constexpr (!solidPressure) {
           if (ps.kind[j] == Kind::Dummy) return;
         }
@@ -93,6 +97,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
           e = Weight::inside(r2, inverseRe) / r2;
         }
         if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
+        if constexpr (compressed) e *= volumeAt(ps.p[j], compressibility);
         if constexpr (normalOnly) {
           if (ps.kind[j] == Kind::Wall || ps.kind[j] == Kind::Dummy) {
             // Only the part of r_ij along the wall's normal: a smooth wall exerts no
@@ -138,20 +143,22 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         gx += epsilon * (t1x + ri * t0x);
         gy += epsilon * (t1y + ri * t0y);
       }
-      scratch.px[i] = scale * gx;
-      scratch.py[i] = scale * gy;
+      // compressed: the particle's own volume over V0 (its mass is fixed: 1 / rho_i over 1 / rho0).
+      const double own = compressed ? volumeAt(pi, compressibility) : 1.0;
+      scratch.px[i] = own * scale * gx;
+      scratch.py[i] = own * scale * gy;
       if constexpr (correct) {
         // A = (d / norm) sum e r r^T is I on the full lattice; where it is far from
         // invertible (a splash, a lone particle) the plain form stands.
         const double a = -scale * rho0, axx = a * mxx, axy = a * mxy, ayy = a * myy;
         const double det = axx * ayy - axy * axy;
         if (det > kMinCorrectionDeterminant) {
-          scratch.px[i] = scale * (ayy * gx - axy * gy) / det;
-          scratch.py[i] = scale * (axx * gy - axy * gx) / det;
+          scratch.px[i] = own * scale * (ayy * gx - axy * gy) / det;
+          scratch.py[i] = own * scale * (axx * gy - axy * gx) / det;
         }
       }
     }
-  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly, s.dummyPressure, epsilon > 0.0); });
+  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly, s.dummyPressure, epsilon > 0.0, compressibility > 0.0); });
 }
 
 }  // namespace wcmps

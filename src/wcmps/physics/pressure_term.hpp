@@ -34,6 +34,16 @@
 // noise. Measured on a flat channel (h = 0.06 m, u = 1 m/s, dl = 0.01 m, no viscosity,
 // no turbulence model, no wall law): after 1 m the bottom row runs at 0.61 m/s and the
 // surface at 0.87 with the pairwise wall force, 1.02 and 1.02 with the normal one.
+// [project] Compressed volumes (`[mps] particle_volume = "compressed"`): each term e_ij
+// weighs j's volume at its pressure, V_j / V0 = 1 / (1 + p_j / (rho0 c0^2)), and the sum
+// i's, so that the pair force is (p_i + p_j) V_i V_j (as SPH's m / rho), where the lattice
+// operator takes every particle at V0. Why: water compressed by its weight packs its rows
+// closer, the more so the deeper, and at V0 the sum holds such a column up with about four
+// times p / (rho0 c0^2) too much (once for rho0 in place of rho, the rest from the packing:
+// tests/wcmps/physics/test_pressure_term.cpp), so still water's pressure settles below the
+// weight above it (0.4-0.9 % beside the bump of a 0.3 m tank with c0 = 24 m/s:
+// tests/wcmps/test_bump_tank.cpp). The pair force is then no longer exactly the derivative
+// of the potential above; the difference is of order p / (rho0 c0^2).
 #pragma once
 
 #include "wcmps/physics/eos.hpp"

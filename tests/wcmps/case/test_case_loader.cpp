@@ -143,6 +143,7 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
       {"mps.density", {c.densityModel == DensityModel::Summation, "\"summation\""}},
       {"mps.shifting", {!c.shifting, "\"none\""}},
       {"mps.density_diffusion_reach", {!c.diffusionInterior, "\"all\""}},
+      {"mps.particle_volume", {!c.compressedVolumes, "\"nominal\""}},
       {"mps.wall_pressure", {c.wallPressure == WallPressure::Eos, "\"eos\""}},
       {"mps.wall_force", {!c.pressure.wallNormalOnly, "\"pairwise\""}},
       {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},

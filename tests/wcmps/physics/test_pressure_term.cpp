@@ -154,7 +154,7 @@ TEST(PressureTerm, ArtificialPressurePushesAParticleUnderTensionBackFromItsNeigh
   // 2.1 dl and the Wendland weight over 3.5 dl (0.2, Monaghan's value for kernels about a
   // spacing wide, restores the first, and the second by about as much as the pair sum
   // pulls: neutral).
-  for (const auto [shape, re] : {std::pair{KernelShape::Mps, 2.1}, std::pair{KernelShape::Wendland, 3.5}})
+  for (const auto& [shape, re] : {std::pair{KernelShape::Mps, 2.1}, std::pair{KernelShape::Wendland, 3.5}})
     for (const auto form : {PressureGradientForm::Symmetric, PressureGradientForm::Conservative}) {
       SCOPED_TRACE(re);
       Scene s = makeScene(14, 14, 0.0, false);
@@ -181,4 +181,65 @@ TEST(PressureTerm, ArtificialPressurePushesAParticleUnderTensionBackFromItsNeigh
         EXPECT_NEAR(corrected.y(), 0.0, 1e-9);
       }
     }
+}
+
+// Compressed volumes (`[mps] particle_volume = "compressed"`, pressure_term.hpp): a column of
+// still water compressed by its own weight (c0 = 10 m/s, so that the bottom rows are 2.5 %
+// closer than dl), its rows spaced dl / (1 + p / rho0 c0^2) as a tank's fixed width makes
+// them, its pressure rho g over the compressed depth. Held up by exactly g (-grad p / rho)
+// with the particles' own volumes; with every particle at V0 it reads the gradient high by
+// about four times the packing p / rho0 c0^2 (so the pressure that holds a real column up
+// settles below its weight).
+TEST(PressureTerm, CompressedVolumesHoldUpAColumnCompressedByItsWeight) {
+  const double rho0 = 1000.0, g = 9.81, compressibility = 1.0e-5;  // 1 / (rho0 c0^2)
+  const int columns = 24, rows = 30;
+  Scene s = makeScene(columns, rows, 0.0, false);
+  // Top row first: each row below dl / (1 + p / K) lower, at the mean pressure between them.
+  std::vector<double> rowY(rows), rowP(rows);
+  rowY[0] = rows * kDl;
+  rowP[0] = rho0 * g * 0.5 * kDl;
+  for (int k = 1; k < rows; ++k) {
+    double p = rowP[k - 1], dy = kDl;
+    for (int iteration = 0; iteration < 20; ++iteration) {
+      dy = kDl / (1.0 + 0.5 * (rowP[k - 1] + p) * compressibility);
+      p = rowP[k - 1] + rho0 * (1.0 + 0.5 * (rowP[k - 1] + p) * compressibility) * g * dy;
+    }
+    rowY[k] = rowY[k - 1] - dy;
+    rowP[k] = p;
+  }
+  for (std::size_t i = 0; i < s.ps.size(); ++i) {
+    const int k = rows - 1 - static_cast<int>(std::lround(s.ps.y[i] / kDl));
+    s.ps.y[i] = rowY[static_cast<std::size_t>(k)];
+    s.ps.p[i] = rowP[static_cast<std::size_t>(k)];
+  }
+  s.k.shape = KernelShape::Wendland;
+  s.k.reDensity = 3.5 * kDl;
+  s.k.density = latticeConstants(kDl, s.k.reDensity, KernelShape::Wendland);
+  s.grid.update(s.ps);  // may reorder the particles
+  s.list.build(s.ps, s.grid, s.k.reDensity + kDl);
+  for (const double volumes : {0.0, compressibility}) {
+    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.volumeCompressibility = volumes}, s.scratch);
+    double error = 0.0, packing = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      const double x = s.ps.x[i] / kDl;
+      int k = 0;  // the row: the nearest row height
+      for (int r = 1; r < rows; ++r)
+        if (std::abs(rowY[static_cast<std::size_t>(r)] - s.ps.y[i]) < std::abs(rowY[static_cast<std::size_t>(k)] - s.ps.y[i])) k = r;
+      if (x < 4 || x > columns - 5 || k < 4 || k > rows - 5) continue;  // full kernel
+      error += s.scratch.py[i] / g - 1.0;
+      packing += s.ps.p[i] * compressibility;
+      ++count;
+    }
+    ASSERT_GT(count, 100);
+    error /= count, packing /= count;
+    if (volumes > 0.0) {
+      EXPECT_LT(std::abs(error), 0.15 * packing) << "held up by g (1 + error) with the particles' volumes";
+    } else {
+      // Measured 4.1 times the packing (4.0 at c0 = 31.6 m/s): once from dividing by rho0
+      // rather than rho, the rest from summing at V0 over rows packed closer, and closer
+      // with depth.
+      EXPECT_GT(error, 3.0 * packing) << "held up by g (1 + error) with every particle at V0";
+    }
+  }
 }
