@@ -15,13 +15,14 @@ struct Scratch {
   std::vector<double> shiftU, shiftV;  // its velocity correction, m/s
   std::vector<double> pOld;            // density = "continuity": pressures at the start of the step
   std::vector<double> pAdded;          // density = "continuity": the correction's share of p
+  std::vector<double> volume;          // particle_volume = "compressed": V / V0 at the particle's pressure
   [[nodiscard]] std::size_t bytes() const noexcept {
     std::size_t total = 0;
-    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded}) total += a->capacity() * sizeof(double);
+    for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded, &volume}) total += a->capacity() * sizeof(double);
     return total;
   }
   void resize(std::size_t n) {
-    // shift*: by shiftParticles, pOld: by assignment, when used
+    // shift*: by shiftParticles, pOld, pAdded, volume: by assignment, when used
     for (auto* a : {&ax, &ay, &px, &py, &nuEff}) a->resize(n);
   }
 };

@@ -70,6 +70,16 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const bool conservativeForm = form == PressureGradientForm::Conservative;
   const double epsilon = s.tensileCorrection, compressibility = s.volumeCompressibility;
+  // compressed: each particle's volume once, not once a pair (a division).
+  std::vector<double>& volume = scratch.volume;
+  if (compressibility > 0.0) {
+    volume.resize(ps.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < static_cast<long>(ps.size()); ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      volume[ii] = volumeAt(ps.p[ii], compressibility);
+    }
+  }
   const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
 
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile, auto compressed) {
@@ -86,7 +96,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       double t1x = 0.0, t1y = 0.0, t0x = 0.0, t0y = 0.0;  // the artificial pressure's sums (tensile)
       double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
       // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, inverseWeightAtSpacing = inverseWeightAtSpacing, compressibility = compressibility](std::size_t j, double dx, double dy, double r2) {
+      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, inverseWeightAtSpacing = inverseWeightAtSpacing, volumes = volume.data()](std::size_t j, double dx, double dy, double r2) {
         if constexpr (!solidPressure) {
           if (ps.kind[j] == Kind::Dummy) return;
         }
@@ -97,7 +107,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
           e = Weight::inside(r2, inverseRe) / r2;
         }
         if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
-        if constexpr (compressed) e *= volumeAt(ps.p[j], compressibility);
+        if constexpr (compressed) e *= volumes[j];
         if constexpr (normalOnly) {
           if (ps.kind[j] == Kind::Wall || ps.kind[j] == Kind::Dummy) {
             // Only the part of r_ij along the wall's normal: a smooth wall exerts no
@@ -144,7 +154,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         gy += epsilon * (t1y + ri * t0y);
       }
       // compressed: the particle's own volume over V0 (its mass is fixed: 1 / rho_i over 1 / rho0).
-      const double own = compressed ? volumeAt(pi, compressibility) : 1.0;
+      const double own = compressed ? volume[i] : 1.0;
       scratch.px[i] = own * scale * gx;
       scratch.py[i] = own * scale * gy;
       if constexpr (correct) {
