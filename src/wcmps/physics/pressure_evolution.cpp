@@ -25,14 +25,14 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   const double divergenceScale = kDimensions / (s.slopeDivergence ? k.density.slope : n0);
   const double laplacianScale = 2.0 * kDimensions / (k.density.lambda * n0);
   const double rho0 = s.eos.rho0, c0 = s.eos.c0;
-  const double compressibility = rho0 * c0 * c0;
+  const double bulkModulus = rho0 * c0 * c0;  // K = rho0 c0^2
   const double diffusivity = s.diffusion * 0.5 * re * c0;
   const double gx = s.gravity.x(), gy = s.gravity.y();
   const double sprayDensity = s.sprayFraction * n0;
   const bool relax = s.volumeRelaxation > 0.0;
   // The pressure the divergence term alone would give a particle whose n moved from n0 to n:
   // its rate is -rho0 c0^2 (scale) sum e_ij u_ij.r_ij = rho0 c0^2 (scale) dn/dt.
-  const double volumePressure = compressibility * divergenceScale;
+  const double volumePressure = bulkModulus * divergenceScale;
   // The relaxation time in units of the diffusion's time over the kernel, r_e^2 / nu_p.
   const double inverseRelaxation = relax && diffusivity > 0.0 ? diffusivity / (s.volumeRelaxation * re * re) : 0.0;
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
@@ -65,7 +65,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
           nearSurface = nearSurface || surfaceNeighbour;
         }
       });
-      double rate = -compressibility * divergenceScale * divergence + diffusivity * laplacianScale * laplacian;
+      double rate = -bulkModulus * divergenceScale * divergence + diffusivity * laplacianScale * laplacian;
       if (relax && !nearSurface) rate += (volumePressure * (ps.n[i] - n0) - pi) * inverseRelaxation;
       // Spray (settings.sprayFraction, pressure_evolution.hpp): the atmosphere's pressure.
       ps.p[i] = ps.n[i] < sprayDensity ? 0.0 : s.eos.limitTension(pi + dt * rate);
