@@ -1,6 +1,8 @@
 // The per-step scratch arrays the sweeps write into.
 #pragma once
 
+#include "wcmps/solid_share.hpp"
+
 #include <cstddef>
 #include <vector>
 
@@ -16,10 +18,11 @@ struct Scratch {
   std::vector<double> pOld;            // density = "continuity": pressures at the start of the step
   std::vector<double> pAdded;          // density = "continuity": the correction's share of p
   std::vector<double> volume;          // particle_volume = "compressed": V / V0 at the particle's pressure
+  std::vector<SolidShare> solid;       // walls = "integrated": each fluid particle's share of the walls, where it is now
   [[nodiscard]] std::size_t bytes() const noexcept {
     std::size_t total = 0;
     for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded, &volume}) total += a->capacity() * sizeof(double);
-    return total;
+    return total + solid.capacity() * sizeof(SolidShare);
   }
   void resize(std::size_t n) {
     // shift*: by shiftParticles, pOld, pAdded, volume: by assignment, when used

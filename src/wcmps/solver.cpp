@@ -56,6 +56,12 @@ Solver::Solver(const CaseConfig& config, Particles particles)
       viscosity_{config.viscosity, config.sps, config.smagorinsky, config.wallLaw, config.cellShift() * config.spacing},
       boundaries_(config),
       wallDistance_(config.walls) {
+  if (config.integratedWalls)
+    solid_.emplace(config.walls, SolidShareSettings{.spacing = config.spacing,
+                                                    .reDensity = config.reDensityMetres(),
+                                                    .reLaplacian = config.reLaplacianMetres(),
+                                                    .layerShift = config.cellShift(),
+                                                    .shape = config.kernel});
   scratch_.resize(particles_.size());
   // Before the first step the water is taken to be in hydrostatic balance, -grad p / rho = -g.
   for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -153,10 +159,23 @@ double Solver::pairMargin() const {
   return 2.0 * std::min(move, kMaxStepSpacings * config_.spacing);
 }
 
+void Solver::sampleSolid() {
+  if (!solid_) return;
+  const auto count = static_cast<long>(grid_.activeCount());
+  scratch_.solid.resize(particles_.size());
+  const Particles& ps = particles_;
+#pragma omp parallel for schedule(static)
+  for (long il = 0; il < count; ++il) {
+    const auto i = static_cast<std::size_t>(il);
+    scratch_.solid[i] = ps.kind[i] == Kind::Storage ? SolidShare{} : solid_->at(ps.x[i], ps.y[i]);
+  }
+}
+
 void Solver::predict() {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Prediction)]);
-  flow_.viscosity = computeEffectiveViscosity(particles_, neighbours_, constants_, viscosity_, scratch_);
-  viscousAcceleration(particles_, neighbours_, constants_, viscosity_, dt_.dt, scratch_);
+  sampleSolid();
+  flow_.viscosity = computeEffectiveViscosity(particles_, neighbours_, constants_, viscosity_, scratch_, solidShares());
+  viscousAcceleration(particles_, neighbours_, constants_, viscosity_, dt_.dt, scratch_, solidShares());
   const auto count = static_cast<long>(grid_.activeCount());
   const double dt = dt_.dt, gx = config_.gravity.x(), gy = config_.gravity.y();
   Particles& ps = particles_;
@@ -177,15 +196,17 @@ void Solver::numberDensityAndPressure(double dt) {
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::NumberDensity)]);
   const bool continuity = config_.densityModel == DensityModel::Continuity;
   if (continuity) scratch_.pOld = particles_.p;
+  sampleSolid();
   // n and the surface flags by eqs. (5) and (22) in both models (output, shifting).
-  maxDensityError_ = wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.pressure);
+  maxDensityError_ =
+      wcmps::numberDensityAndPressure(particles_, neighbours_, constants_, config_.eos, config_.pressure, solidShares());
   if (continuity) {
     const PressureEvolutionSettings settings = pressureEvolutionSettings(config_);
     // Buffer particles keep their prescribed pressure; fluid particles advance theirs
     // (at t = 0, dt = 0: the initial pressure stands).
     for (std::size_t i = 0; i < particles_.size(); ++i)
       if (particles_.kind[i] == Kind::InflowBuffer) particles_.p[i] = scratch_.pOld[i];
-    evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld);
+    evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld, solidShares());
   }
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
   if (const auto extension = wallExtensionOf(config_.wallPressure))
@@ -197,7 +218,7 @@ void Solver::numberDensityAndPressure(double dt) {
 std::optional<Instability> Solver::correct() {
   {
     PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Pressure)]);
-    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.pressure, scratch_);
+    pressureAcceleration(particles_, neighbours_, constants_, config_.density, config_.pressure, scratch_, solidShares());
   }
   PhaseTimer t(phaseSeconds_[static_cast<std::size_t>(Phase::Correction)]);
   const auto count = static_cast<long>(grid_.activeCount());
@@ -234,7 +255,7 @@ std::optional<Instability> Solver::correct() {
   // missing from this step's sums (counted; the tests require none).
   if (2.0 * (drift_ + moveMax) > listSkin_) ++listMarginMisses_;
   if (config_.densityModel == DensityModel::Continuity)
-    addCorrectionDivergence(ps, neighbours_, constants_, pressureEvolutionSettings(config_), dt, scratch_);
+    addCorrectionDivergence(ps, neighbours_, constants_, pressureEvolutionSettings(config_), dt, scratch_, solidShares());
   if (firstBad == std::numeric_limits<long>::max()) return std::nullopt;
   const auto i = static_cast<std::size_t>(firstBad);
   const double speed = std::hypot(ps.u[i], ps.v[i]);

@@ -13,6 +13,7 @@
 #include "wcmps/particles.hpp"
 #include "wcmps/physics/viscous_term.hpp"
 #include "wcmps/scratch.hpp"
+#include "wcmps/solid_share.hpp"
 #include "wcmps/time_step.hpp"
 #include "wcmps/wall_distance.hpp"
 
@@ -96,6 +97,8 @@ class Solver {
   void shift();  // particle shifting, after the correction (particle_shifting.hpp)
   void applyBoundaries();          // inflow buffer, outflow, recycling (method §4)
   void chooseTimeStep();           // (21) and the viscous / acceleration bounds
+  void sampleSolid();              // walls = "integrated": scratch_.solid at the positions now
+  [[nodiscard]] const std::vector<SolidShare>* solidShares() const noexcept { return solid_ ? &scratch_.solid : nullptr; }
   [[nodiscard]] double pairMargin() const;  // how much two particles can close in this step
 
   const CaseConfig& config_;
@@ -109,6 +112,7 @@ class Solver {
   Scratch scratch_;
   OpenBoundaries boundaries_;
   WallDistance wallDistance_;
+  std::optional<SolidShareTable> solid_;  // walls = "integrated"
   TimeStep dt_;
   double time_ = 0.0;
   long steps_ = 0;

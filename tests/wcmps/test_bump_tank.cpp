@@ -116,6 +116,19 @@ TEST(BumpTank, FittedWallPressureSmallBump) {
   expectNoGap(r);
 }
 
+// The walls from the solid itself (walls = "integrated"): no wall particles.
+const std::string kIntegrated = kFitted + "\nwalls = \"integrated\"";
+TEST(BumpTank, IntegratedWallsSmallBump) {
+  const BumpReading r = settleOverBump(2.1 * kDl, kIntegrated, "integrated");
+  EXPECT_LT(std::abs(r.pressureError), 0.01);
+  expectNoGap(r);
+}
+TEST(BumpTank, IntegratedWallsLargeBump) {
+  const BumpReading r = settleOverBump(5.04 * kDl, kIntegrated, "integrated");
+  EXPECT_LT(std::abs(r.pressureError), 0.01);
+  expectNoGap(r);
+}
+
 // Today's default (dummy layers, EOS pressure) does not reach 1 % here: measured +1.88 %
 // and +1.72 %, the bed rows over-pressed by the EOS wall lattice. The bound below is that
 // reading's regression guard, not the target: the target is the generalized walls' above.

@@ -225,6 +225,16 @@ TEST(PotentialVortex, FittedWallPressureAtTheCrestRadius) {
   expectGeneralizedKeepsTheVortex(turnFiveTimes(2.4 * 2.1 * kDl, kFitted, "fitted"));
 }
 
+// The walls from the solid itself (walls = "integrated", no wall particles) at the default
+// kernel's radius and the crest's.
+const std::string kIntegrated = kFitted + "\nwalls = \"integrated\"";
+TEST(PotentialVortex, IntegratedWallsAtTheDefaultKernelRadius) {
+  expectGeneralizedKeepsTheVortex(turnFiveTimes(2.1 * kDl, kIntegrated, "integrated"));
+}
+TEST(PotentialVortex, IntegratedWallsAtTheCrestRadius) {
+  expectGeneralizedKeepsTheVortex(turnFiveTimes(2.4 * 2.1 * kDl, kIntegrated, "integrated"));
+}
+
 // What the rotation loses is the time integrator's: method §3's predictor-corrector takes the
 // pressure force at the predicted positions r* = r + dt u* and then moves the particles by
 // dt^2 times it, a step that is not symplectic and changes a rotating pair's angular momentum

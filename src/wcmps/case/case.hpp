@@ -143,6 +143,9 @@ struct CaseConfig {
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e
   Scheme scheme = Scheme::Default;
   WallLayout wallLayout = WallLayout::Geometry;
+  // `walls = "integrated"`: no wall or dummy particles; the walls' share of every sum from
+  // the solid itself (solid_share.hpp) and a mirror pressure and velocity against it.
+  bool integratedWalls = false;
   // Eos in both presets: Extrapolated is better on every flowing scene of the accuracy
   // battery at the case files' spacing but makes the still tank's pressure 3-5 x noisier
   // (README, "The WC-MPS scheme").

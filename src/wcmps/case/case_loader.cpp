@@ -89,6 +89,7 @@ void readMps(TableReader t, CaseConfig& c) {
   const bool paper = c.scheme == Scheme::Paper;
   c.wallLayout = choice(t, "wall_layout", paper ? WallLayout::BedLine : kDefaults.wallLayout,
                         {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
+  c.integratedWalls = choice(t, "walls", kDefaults.integratedWalls, {{"particles", false}, {"integrated", true}});
   c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Fitted : kDefaults.wallPressure,
                           {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated},
                            {"generalized", WallPressure::Generalized}, {"fitted", WallPressure::Fitted}});
@@ -128,11 +129,16 @@ void readMps(TableReader t, CaseConfig& c) {
   if (c.volumeRelaxation < 0.0) t.fail("volume_relaxation", "must be >= 0 (0: off; else the relaxation time in diffusion times)");
   // An EOS wall reads its own number density, which a continuity-carried fluid pressure
   // does not share: a wall particle beside the free surface would pull the water in.
-  if (c.densityModel == DensityModel::Continuity && c.wallPressure == WallPressure::Eos)
+  if (c.densityModel == DensityModel::Continuity && c.wallPressure == WallPressure::Eos && !c.integratedWalls)
     t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\", \"generalized\" or \"fitted\" (an EOS wall pressure reads its own number density)");
   c.shifting = choice(t, "shifting", kDefaults.shifting, {{"none", false}, {"fickian", true}});
   c.shiftingCoefficient = t.positive("shifting_coefficient", kDefaults.shiftingCoefficient);
   c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", kDefaults.shiftingVelocityCorrection);
+  // The integrated walls' table holds the conservative gradient's pair weight (-W'/r), and
+  // shifting reads the dummy particles for the walls' share of its concentration gradient.
+  if (c.integratedWalls && c.pressure.form != PressureGradientForm::Conservative)
+    t.fail("walls", "\"integrated\" needs pressure_gradient = \"conservative\" (the solid's share is tabulated for its pair weight)");
+  if (c.integratedWalls && c.shifting) t.fail("walls", "\"integrated\" does not take shifting = \"fickian\" (shifting reads the walls from their particles)");
   const double reMax = std::max(c.reDensity, c.reLaplacian);
   const long needed = static_cast<long>(std::ceil(reMax - 1e-9)) - 1;
   c.dummyLayers = static_cast<int>(t.integer("dummy_layers", 0, 10, needed));

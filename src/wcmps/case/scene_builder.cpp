@@ -178,7 +178,8 @@ void addFluidBlock(Particles& ps, const FluidBlock& block, const CaseConfig& c, 
 Particles buildParticles(const CaseConfig& c) {
   Particles ps;
   const WallDistance walls(c.walls);
-  for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, walls, c.cellShift(), c.wallSubdivision);
+  if (!c.integratedWalls)
+    for (const auto& w : c.walls) addWallParticles(ps, w, c.spacing, c.dummyLayers, walls, c.cellShift(), c.wallSubdivision);
   for (const auto& b : c.fluid) addFluidBlock(ps, b, c, walls);
   OpenBoundaries(c).addInitialParticles(ps);
   return ps;

@@ -19,7 +19,8 @@ double divergenceWeight(Slope, double r2, double inverseRe) noexcept {
 }  // namespace
 
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                    const PressureEvolutionSettings& s, double dt, const std::vector<double>& pOld) {
+                    const PressureEvolutionSettings& s, double dt, const std::vector<double>& pOld,
+                    const std::vector<SolidShare>* solid) {
   const auto count = static_cast<long>(list.count());
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double divergenceScale = kDimensions / (s.slopeDivergence ? k.density.slope : n0);
@@ -65,6 +66,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
           nearSurface = nearSurface || surfaceNeighbour;
         }
       });
+      if (solid) divergence -= ui * (*solid)[i].sx + vi * (*solid)[i].sy;
       double rate = -bulkModulus * divergenceScale * divergence + diffusivity * laplacianScale * laplacian;
       if (relax && !nearSurface) rate += (volumePressure * (ps.n[i] - n0) - pi) * inverseRelaxation;
       // Spray (settings.sprayFraction, pressure_evolution.hpp): the atmosphere's pressure.
@@ -74,7 +76,8 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
 }
 
 void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                             const PressureEvolutionSettings& s, double dt, Scratch& scratch) {
+                             const PressureEvolutionSettings& s, double dt, Scratch& scratch,
+                             const std::vector<SolidShare>* solid) {
   const std::vector<double>& ax = scratch.px;
   const std::vector<double>& ay = scratch.py;
   const auto count = static_cast<long>(list.count());
@@ -102,6 +105,7 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
         const double du = moved ? ax[j] - axi : -axi, dv = moved ? ay[j] - ayi : -ayi;
         divergence += (du * dx + dv * dy) * e;
       });
+      if (solid) divergence -= axi * (*solid)[i].sx + ayi * (*solid)[i].sy;
       added[i] = factor * divergence;
     }
   }, s.slopeDivergence, k.solidWeight != 1.0); });

@@ -68,8 +68,11 @@ struct PressureEvolutionSettings {
 // over dt with the velocities and positions now held, then the EOS's tension rule
 // applied; reads n and the surface flags the number density sweep left at these positions.
 // Other particles are left alone.
+// solid (walls = "integrated", solid_share.hpp): the walls' share of the divergence, a wall
+// at rest, -u_i . sum_solid e r.
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                    const PressureEvolutionSettings& settings, double dt, const std::vector<double>& pOld);
+                    const PressureEvolutionSettings& settings, double dt, const std::vector<double>& pOld,
+                    const std::vector<SolidShare>* solid = nullptr);
 
 // The pressure's share of the correction's motion: evolvePressure advances p with the
 // predicted velocities u*, but the particles move with u^{t+1} = u* + du (eq. (17)), so
@@ -79,6 +82,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
 // ogee's pool, at the case spacing, settled 3 % denser than its hydrostatic pressure says.
 // ax, ay: scratch.px, py (the pressure acceleration of the step); scratch.pAdded is the work array.
 void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                             const PressureEvolutionSettings& settings, double dt, Scratch& scratch);
+                             const PressureEvolutionSettings& settings, double dt, Scratch& scratch,
+                             const std::vector<SolidShare>* solid = nullptr);
 
 }  // namespace wcmps

@@ -21,7 +21,7 @@ constexpr double kMinCorrectionDeterminant = 0.05;
 }  // namespace
 
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                const EquationOfState& eos, const PressureSettings& s) {
+                                const EquationOfState& eos, const PressureSettings& s, const std::vector<SolidShare>* solid) {
   const double beta = s.beta, asymmetry = s.surfaceAsymmetry;
   const auto count = static_cast<long>(list.count());
   const double asymmetry2 = asymmetry * asymmetry * k.spacing * k.spacing;
@@ -46,6 +46,14 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
           my += w * dy;
         }
       });
+      if (solid && ki != Kind::Wall) {
+        const SolidShare& w = (*solid)[i];
+        n += w.n;
+        if constexpr (asymmetric) {
+          mx += w.mx;
+          my += w.my;
+        }
+      }
       ps.n[i] = n;
       bool surface = isFreeSurface(n, n0, beta);
       if constexpr (asymmetric) surface = surface && mx * mx + my * my > asymmetry2 * n * n;
@@ -64,7 +72,7 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
 }
 
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          const PressureSettings& s, Scratch& scratch) {
+                          const PressureSettings& s, Scratch& scratch, const std::vector<SolidShare>* solid) {
   const PressureGradientForm form = s.form;
   const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
@@ -147,6 +155,18 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
                           : form == PressureGradientForm::Difference ? pi
                                                                      : -pi;
       double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
+      if (solid) {
+        // The solid at the mirror pressure p_i - rho0 a_p,i . r, at the particle's own volume.
+        const SolidShare& w = (*solid)[i];
+        const double vi = compressed ? volume[i] : 1.0, apx = ps.apx[i], apy = ps.apy[i];
+        gx += vi * ((pi - pRef) * w.sx - rho0 * (w.mxx * apx + w.mxy * apy));
+        gy += vi * ((pi - pRef) * w.sy - rho0 * (w.mxy * apx + w.myy * apy));
+        if constexpr (correct) {
+          mxx += vi * w.mxx;
+          mxy += vi * w.mxy;
+          myy += vi * w.myy;
+        }
+      }
       if constexpr (tensile) {
         // (R_i + R_j) f_ij^4, R = epsilon max(-p, 0): repulsive, and felt only by a pair
         // closer than about dl (f^4 falls off fast beyond it).

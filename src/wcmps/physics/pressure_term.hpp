@@ -59,15 +59,24 @@ namespace wcmps {
 // its prescribed pressure where that is higher); surface flags: eq. (22), and with
 // asymmetry > 0 also |sum_j W_ij r_ij| > asymmetry dl sum_j W_ij (free_surface.hpp).
 // Returns max |n/n0 - 1| over fluid particles not on the free surface.
+// solid (walls = "integrated", solid_share.hpp): each fluid and buffer particle's share of
+// the walls, added to its sums in place of wall and dummy neighbours (there are none).
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                const EquationOfState& eos, const PressureSettings& s);
+                                const EquationOfState& eos, const PressureSettings& s,
+                                const std::vector<SolidShare>* solid = nullptr);
 
 // scratch.px/py = -(1/rho0) <grad p> for fluid particles in the form s.form; wallNormalOnly:
 // the wall particles' terms along their normal only (above); corrected: the sum multiplied by the
 // corrective matrix L_i = [(d/norm) sum_j e_ij r_ij r_ij^T]^-1 (Randles & Libersky 1996;
 // Khayyer & Gotoh's corrected MPS), with which the Difference form is exact for a linear
 // pressure on any particle arrangement, a cut kernel at the free surface included.
+// solid (walls = "integrated"): the walls' share from the solid itself, with the mirror
+// pressure p_w(x) = p_i + grad p_i . (x - x_i), grad p_i = -rho0 (the particle's last pressure
+// acceleration), the generalized walls' extension taken from the particle itself (after
+// Adami et al. 2012 and polygon-wall MPS): the solid's part of the sum is then
+// (p_i - pRef) sum_solid e r + rho0 (sum_solid e r r^T) a_p,i, two looked-up moments. The
+// artificial pressure has no wall pairs there.
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
-                          const PressureSettings& s, Scratch& scratch);
+                          const PressureSettings& s, Scratch& scratch, const std::vector<SolidShare>* solid = nullptr);
 
 }  // namespace wcmps

@@ -11,7 +11,7 @@
 namespace wcmps {
 
 double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                 const ViscositySettings& s, Scratch& scratch) {
+                                 const ViscositySettings& s, Scratch& scratch, const std::vector<SolidShare>* solid) {
   const auto count = static_cast<long>(list.count());
   double nuMax = s.molecular;
   const double scale = kDimensions / k.density.n0, inverseRe = 1.0 / k.reDensity, re2 = k.reDensity * k.reDensity;
@@ -36,6 +36,10 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
           g.dvdx += dv * dx * f;
           g.dvdy += dv * dy * f;
         });
+        if (solid) {
+          const SolidShare& w = (*solid)[ii];
+          g.dudx -= ui * w.gx, g.dudy -= ui * w.gy, g.dvdx -= vi * w.gx, g.dvdy -= vi * w.gy;
+        }
         g.dudx *= scale, g.dudy *= scale, g.dvdx *= scale, g.dvdy *= scale;
         nu += smagorinskyViscosity(g, s.smagorinsky, k.spacing);
       }
@@ -48,7 +52,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
 }
 
 void viscousAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                         const ViscositySettings& s, double dt, Scratch& scratch) {
+                         const ViscositySettings& s, double dt, Scratch& scratch, const std::vector<SolidShare>* solid) {
   const auto count = static_cast<long>(list.count());
   const double scale = 2.0 * kDimensions / (k.laplacian.lambda * k.laplacian.n0);
   const double re = k.reLaplacian, re2 = re * re, inverseRe = 1.0 / re, dl = k.spacing;
@@ -79,11 +83,24 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
     });
     wx *= k.solidWeight;  // each wall or dummy particle weighs 1 / wall_subdivision
     wy *= k.solidWeight;
+    // The wall's normal and the particle's distance from the wall line, and from where the
+    // first wall particles stand (that much deeper): the nearest wall particle's, or the solid's.
+    bool nearWall = nearestWall < ps.size();
+    double nx = 0.0, ny = 0.0, y = 0.0, fromParticle = 0.0;
+    if (solid) {
+      const SolidShare& w = (*solid)[i];
+      wx -= ui * nui * w.nLaplacian;
+      wy -= vi * nui * w.nLaplacian;
+      nearWall = w.nearWall();
+      nx = w.nx, ny = w.ny, y = w.distance;
+      fromParticle = y + s.wallDepth;
+    } else if (nearWall) {
+      nx = ps.nx[nearestWall], ny = ps.ny[nearestWall];
+      fromParticle = (ps.x[i] - ps.x[nearestWall]) * nx + (ps.y[i] - ps.y[nearestWall]) * ny;
+      y = fromParticle - s.wallDepth;  // from the wall line
+    }
     double ax = scale * (fx + wx), ay = scale * (fy + wy);
-    if (wallLaw && nearestWall < ps.size()) {
-      const double nx = ps.nx[nearestWall], ny = ps.ny[nearestWall];
-      const double fromParticle = (ps.x[i] - ps.x[nearestWall]) * nx + (ps.y[i] - ps.y[nearestWall]) * ny;
-      const double y = fromParticle - s.wallDepth;  // from the wall line
+    if (wallLaw && nearWall) {
       if (y > 0.0 && fromParticle < 1.5 * dl) {
         const double tx = -ny, ty = nx;
         const double ut = ui * tx + vi * ty;

@@ -37,13 +37,20 @@ struct ViscositySettings {
   double wallDepth = 0.0;  // m: how far the wall particles lie behind the wall line (layout)
 };
 
-// Fills scratch.nuEff for fluid particles; returns the largest value.
+// Fills scratch.nuEff for fluid particles; returns the largest value. solid (walls =
+// "integrated", solid_share.hpp): the walls' share of the velocity gradient, a wall at
+// rest, -u_i (sum_solid W r / r^2)^T.
 double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                                 const ViscositySettings& s, Scratch& scratch);
+                                 const ViscositySettings& s, Scratch& scratch,
+                                 const std::vector<SolidShare>* solid = nullptr);
 
 // Fills scratch.ax/ay with the viscous acceleration of every fluid particle over a step
-// of dt (the wall law's shear is integrated over it; above).
+// of dt (the wall law's shear is integrated over it; above). solid: the walls' share of the
+// Laplacian, -nu_i u_i sum_solid W (no slip at a wall at rest, as the wall particles' u = 0),
+// and the wall law's first row those within 1.5 dl less the layer depth of the wall line
+// (where the first wall particles would stand), y the exact distance.
 void viscousAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                         const ViscositySettings& s, double dt, Scratch& scratch);
+                         const ViscositySettings& s, double dt, Scratch& scratch,
+                         const std::vector<SolidShare>* solid = nullptr);
 
 }  // namespace wcmps

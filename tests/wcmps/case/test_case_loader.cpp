@@ -150,6 +150,7 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
       {"mps.kernel", {c.kernel == KernelShape::Mps, "\"mps\""}},
       {"mps.scheme", {c.scheme == Scheme::Default, "\"default\""}},
       {"mps.wall_layout", {c.wallLayout == WallLayout::Geometry, "\"geometry\""}},
+      {"mps.walls", {!c.integratedWalls, "\"particles\""}},
       {"mps.pressure_gradient", {c.pressure.form == PressureGradientForm::Conservative, "\"conservative\""}},
       {"mps.gradient_correction", {!c.pressure.corrected, "false"}},
       {"mps.shifting_velocity_correction", {c.shiftingVelocityCorrection, "true"}},
