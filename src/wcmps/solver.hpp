@@ -77,10 +77,11 @@ class Solver {
   [[nodiscard]] double phaseSeconds(Phase p) const noexcept { return phaseSeconds_[static_cast<std::size_t>(p)]; }
   [[nodiscard]] const OpenBoundaries& boundaries() const noexcept { return boundaries_; }
   // Bytes of the per-particle arrays: the state, the last good state, the scratch,
-  // the cells and the neighbour lists (capacities; the benchmark's memory figure).
+  // the cells, the neighbour lists and the integrated walls' table (capacities; the
+  // benchmark's memory figure).
   [[nodiscard]] std::size_t bytes() const noexcept {
     return particles_.bytes() + lastGood_.bytes() + scratch_.bytes() + grid_.bytes() + neighbours_.bytes() +
-           (builtX_.capacity() + builtY_.capacity()) * sizeof(float);
+           (builtX_.capacity() + builtY_.capacity()) * sizeof(float) + (solid_ ? solid_->bytes() : 0);
   }
   // Checkpoints: the state after a fresh sort by cell, so that a run restored from
   // it takes exactly the steps the uninterrupted run takes. solver_state.cpp.
