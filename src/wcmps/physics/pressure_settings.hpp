@@ -35,6 +35,11 @@ struct PressureSettings {
   // pressure, V = V0 / (1 + p / (rho0 c0^2)) (`[mps] particle_volume = "compressed"`,
   // physics/pressure_term.hpp); 0: every particle at the lattice volume V0.
   double volumeCompressibility = 0.0;
+  // walls = "integrated": the integrated walls' mirror pressure follows the particle's own
+  // last pressure acceleration (false), or the hydrostatic gradient rho0 g alone (true,
+  // `[mps] wall_mirror = "gravity"`: Adami et al.'s static wall); mirrorGravity holds g.
+  bool mirrorGravityOnly = false;
+  double mirrorGravityX = 0.0, mirrorGravityY = 0.0;
 };
 
 }  // namespace wcmps

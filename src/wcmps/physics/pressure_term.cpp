@@ -158,7 +158,10 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       if (solid) {
         // The solid at the mirror pressure p_i - rho0 a_p,i . r, at the particle's own volume.
         const SolidShare& w = (*solid)[i];
-        const double vi = compressed ? volume[i] : 1.0, apx = ps.apx[i], apy = ps.apy[i];
+        // The pressure acceleration the mirror extends: the particle's last, or -g (wall_mirror).
+        const double vi = compressed ? volume[i] : 1.0;
+        const double apx = s.mirrorGravityOnly ? -s.mirrorGravityX : ps.apx[i];
+        const double apy = s.mirrorGravityOnly ? -s.mirrorGravityY : ps.apy[i];
         gx += vi * ((pi - pRef) * w.sx - rho0 * (w.mxx * apx + w.mxy * apy));
         gy += vi * ((pi - pRef) * w.sy - rho0 * (w.mxy * apx + w.myy * apy));
         if constexpr (correct) {

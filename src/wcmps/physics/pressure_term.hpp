@@ -74,7 +74,8 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
 // pressure p_w(x) = p_i + grad p_i . (x - x_i), grad p_i = -rho0 (the particle's last pressure
 // acceleration), the generalized walls' extension taken from the particle itself (after
 // Adami et al. 2012 and polygon-wall MPS): the solid's part of the sum is then
-// (p_i - pRef) sum_solid e r + rho0 (sum_solid e r r^T) a_p,i, two looked-up moments. The
+// (p_i - pRef) sum_solid e r + rho0 (sum_solid e r r^T) a_p,i, two looked-up moments; with
+// s.mirrorGravityOnly (`wall_mirror = "gravity"`) a_p,i = -g, the hydrostatic gradient. The
 // artificial pressure has no wall pairs there.
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
                           const PressureSettings& s, Scratch& scratch, const std::vector<SolidShare>* solid = nullptr);
