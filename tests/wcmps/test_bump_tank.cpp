@@ -97,37 +97,25 @@ const std::string kFitted = "scheme = \"generalized\"";
 // The first row sits dl/2 from the bed in the geometry layout, both wall models: no gap.
 void expectNoGap(const BumpReading& r) { EXPECT_NEAR(r.firstRowGap, 0.5, 0.1) << "first row off the bump, in dl"; }
 
-// Generalized walls (wall_pressure = "generalized"): the rows next to the curved bed carry the
-// hydrostatic pressure within 1 % (measured +0.13 % at R = 2.1 dl, +0.41 % at 5.04 dl; with
-// every particle at the lattice's volume, particle_volume = "nominal": -0.90 and -0.39 %).
-TEST(BumpTank, GeneralizedWallsSmallBump) {
-  const BumpReading r = settleOverBump(2.1 * kDl, kGeneralized, "generalized");
-  EXPECT_LT(std::abs(r.pressureError), 0.01);
-  expectNoGap(r);
-}
-TEST(BumpTank, GeneralizedWallsLargeBump) {
-  const BumpReading r = settleOverBump(5.04 * kDl, kGeneralized, "generalized");
-  EXPECT_LT(std::abs(r.pressureError), 0.01);
-  expectNoGap(r);
-}
-TEST(BumpTank, FittedWallPressureSmallBump) {
-  const BumpReading r = settleOverBump(2.1 * kDl, kFitted, "fitted");
+// The rows next to the bump within 1 % of rho g (S - y), no gap.
+void expectHeldWithinOnePercent(double radius, const std::string& mps, const char* label) {
+  const BumpReading r = settleOverBump(radius, mps, label);
   EXPECT_LT(std::abs(r.pressureError), 0.01);
   expectNoGap(r);
 }
 
-// The walls from the solid itself (walls = "integrated"): no wall particles.
+// Generalized walls (wall_pressure = "generalized"): the rows next to the curved bed carry the
+// hydrostatic pressure within 1 % (measured +0.13 % at R = 2.1 dl, +0.41 % at 5.04 dl; with
+// every particle at the lattice's volume, particle_volume = "nominal": -0.90 and -0.39 %).
+TEST(BumpTank, GeneralizedWallsSmallBump) { expectHeldWithinOnePercent(2.1 * kDl, kGeneralized, "generalized"); }
+TEST(BumpTank, GeneralizedWallsLargeBump) { expectHeldWithinOnePercent(5.04 * kDl, kGeneralized, "generalized"); }
+TEST(BumpTank, FittedWallPressureSmallBump) { expectHeldWithinOnePercent(2.1 * kDl, kFitted, "fitted"); }
+
+// The walls from the solid itself (walls = "integrated"): no wall particles (measured +0.62 %
+// at R = 2.1 dl, +0.33 % at 5.04 dl).
 const std::string kIntegrated = kFitted + "\nwalls = \"integrated\"";
-TEST(BumpTank, IntegratedWallsSmallBump) {
-  const BumpReading r = settleOverBump(2.1 * kDl, kIntegrated, "integrated");
-  EXPECT_LT(std::abs(r.pressureError), 0.01);
-  expectNoGap(r);
-}
-TEST(BumpTank, IntegratedWallsLargeBump) {
-  const BumpReading r = settleOverBump(5.04 * kDl, kIntegrated, "integrated");
-  EXPECT_LT(std::abs(r.pressureError), 0.01);
-  expectNoGap(r);
-}
+TEST(BumpTank, IntegratedWallsSmallBump) { expectHeldWithinOnePercent(2.1 * kDl, kIntegrated, "integrated"); }
+TEST(BumpTank, IntegratedWallsLargeBump) { expectHeldWithinOnePercent(5.04 * kDl, kIntegrated, "integrated"); }
 
 // Today's default (dummy layers, EOS pressure) does not reach 1 % here: measured +1.88 %
 // and +1.72 %, the bed rows over-pressed by the EOS wall lattice. The bound below is that
