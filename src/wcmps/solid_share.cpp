@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace wcmps {
 
@@ -29,21 +30,26 @@ struct Sums {
   double n = 0, mx = 0, my = 0, sx = 0, sy = 0, mxx = 0, mxy = 0, myy = 0, gx = 0, gy = 0, nL = 0;
 };
 
+// The radii every sum is taken within, and the least r^2 a pair weight is taken at (a solid
+// point on the particle itself: bounded).
+struct Reach {
+  double reD2, inverseReD, reL2, inverseReL, floor2;
+};
+
 // One solid point of weight w (its area over dl^2) at r = x_solid - x_particle.
 template <class Weight>
-void accumulate(Sums& s, double rx, double ry, double w, double reD2, double inverseReD, double reL2, double inverseReL,
-                double floor2) {
+void accumulate(Sums& s, double rx, double ry, double w, const Reach& k) {
   const double r2 = rx * rx + ry * ry;
-  if (r2 < reD2) {
-    const double rr = std::max(r2, floor2);  // a solid point on the particle itself: bounded
-    const double W = Weight::inside(r2, inverseReD) * w, e = Weight::slopeOverDistance(rr, inverseReD) * w, g = W / rr;
+  if (r2 < k.reD2) {
+    const double rr = std::max(r2, k.floor2);
+    const double W = Weight::inside(r2, k.inverseReD) * w, e = Weight::slopeOverDistance(rr, k.inverseReD) * w, g = W / rr;
     s.n += W;
     s.mx += W * rx, s.my += W * ry;
     s.sx += e * rx, s.sy += e * ry;
     s.mxx += e * rx * rx, s.mxy += e * rx * ry, s.myy += e * ry * ry;
     s.gx += g * rx, s.gy += g * ry;
   }
-  if (r2 < reL2) s.nL += Weight::inside(r2, inverseReL) * w;
+  if (r2 < k.reL2) s.nL += Weight::inside(r2, k.inverseReL) * w;
 }
 
 SolidShare toShare(const Sums& s, double distance, double nx, double ny) {
@@ -71,6 +77,7 @@ struct SolidShareTable::Impl {
   SolidShareSettings settings;
   WallDistance walls;
   double dl, reMax, h;
+  Reach reach;
   double x0 = 0, y0 = 0;
   long nodesX = 0, nodesY = 0, tilesX = 0, tilesY = 0;
   std::vector<std::int32_t> tileIndex;  // -1: no wall within reach
@@ -79,7 +86,12 @@ struct SolidShareTable::Impl {
   std::vector<FlatCorrection> correction;
 
   Impl(const std::vector<WallSpec>& w, const SolidShareSettings& s)
-      : settings(s), walls(w), dl(s.spacing), reMax(std::max(s.reDensity, s.reLaplacian)), h(s.spacing / kQuadrature) {}
+      : settings(s),
+        walls(w),
+        dl(s.spacing),
+        reMax(std::max(s.reDensity, s.reLaplacian)),
+        h(s.spacing / kQuadrature),
+        reach{s.reDensity * s.reDensity, 1.0 / s.reDensity, s.reLaplacian * s.reLaplacian, 1.0 / s.reLaplacian, 0.25 * h * h} {}
 
   template <class Body>
   void withWeight(Body&& body) const {
@@ -97,12 +109,9 @@ struct SolidShareTable::Impl {
   template <class Points>
   [[nodiscard]] Sums sumOver(const Points& points) const {
     Sums s;
-    const double reD2 = settings.reDensity * settings.reDensity, reL2 = settings.reLaplacian * settings.reLaplacian;
-    const double floor2 = 0.25 * h * h;
     withWeight([&](auto kernel) {
       using Weight = decltype(kernel);
-      for (const auto& [rx, ry, w] : points)
-        accumulate<Weight>(s, rx, ry, w, reD2, 1.0 / settings.reDensity, reL2, 1.0 / settings.reLaplacian, floor2);
+      for (const auto& [rx, ry, w] : points) accumulate<Weight>(s, rx, ry, w, reach);
     });
     return s;
   }
@@ -168,10 +177,12 @@ struct SolidShareTable::Impl {
 
   // The solid's quadrature points of a cell of side `cell` centred at (x, y), weighed by
   // their area over dl^2: the whole cell, none of it, or, where the wall line crosses it,
-  // kCutSplit^2 sub-cells each weighed by the part behind a straight line through it.
+  // kCutSplit^2 sub-cells each weighed by the part behind a straight line through it. A cell
+  // deeper than `deepest` behind the line is left out.
   template <class Add>
-  void solidPoints(double x, double y, double cell, Add&& add) const {
+  void solidPoints(double x, double y, double cell, Add&& add, double deepest = -std::numeric_limits<double>::infinity()) const {
     const double fs = walls.fluidSide({x, y}), area = cell * cell / (dl * dl);
+    if (fs < deepest) return;
     if (fs <= -kCutReach * cell) return add(x, y, area);
     if (fs >= kCutReach * cell) return;
     const double sub = cell / kCutSplit;
@@ -185,12 +196,12 @@ struct SolidShareTable::Impl {
 
   [[nodiscard]] SolidShare direct(double x, double y, int subdivision) const {
     const double cell = dl / subdivision;
-    const long reach = static_cast<long>(std::ceil(reMax / cell)) + 1;
+    const long cells = static_cast<long>(std::ceil(reMax / cell)) + 1;
     std::vector<std::array<double, 3>> points;
     // Cells on a grid through the point's own corner, so that its result does not
     // depend on the table's grid.
-    for (long j = -reach; j < reach; ++j)
-      for (long i = -reach; i < reach; ++i) {
+    for (long j = -cells; j < cells; ++j)
+      for (long i = -cells; i < cells; ++i) {
         const double rx = (static_cast<double>(i) + 0.5) * cell, ry = (static_cast<double>(j) + 0.5) * cell;
         if (rx * rx + ry * ry >= reMax * reMax) continue;
         solidPoints(x + rx, y + ry, cell, [&](double px, double py, double w) { points.push_back({px - x, py - y, w}); });
@@ -245,8 +256,7 @@ struct SolidShareTable::Impl {
       for (long j = 0; j < kTile; ++j)
         for (long i = 0; i < kTile; ++i) {
           const double x = x0 + (static_cast<double>(tx * kTile + i) + 0.5) * h, y = y0 + (static_cast<double>(ty * kTile + j) + 0.5) * h;
-          if (walls.fluidSide({x, y}) < deepest) continue;
-          solidPoints(x, y, h, [&](double px, double py, double w) { mine.push_back({px, py, w}); });
+          solidPoints(x, y, h, [&](double px, double py, double w) { mine.push_back({px, py, w}); }, deepest);
         }
     }
     for (const auto& mine : perTile)
@@ -256,8 +266,6 @@ struct SolidShareTable::Impl {
       }
     // The nodes: every node of a kept tile, the integral and the flat correction.
     tiles.assign(static_cast<std::size_t>(active) * kTileNodes * kTileNodes, SolidShare{});
-    const double reD2 = settings.reDensity * settings.reDensity, reL2 = settings.reLaplacian * settings.reLaplacian;
-    const double inverseReD = 1.0 / settings.reDensity, inverseReL = 1.0 / settings.reLaplacian, floor2 = 0.25 * h * h;
     const double farthest = reMax + 2.0 * dl;
     withWeight([&](auto kernel) {
       using Weight = decltype(kernel);
@@ -278,7 +286,7 @@ struct SolidShareTable::Impl {
               for (long b = std::max(0L, by - 1); b <= std::min(bucketsY - 1, by + 1); ++b)
                 for (long a = std::max(0L, bx - 1); a <= std::min(bucketsX - 1, bx + 1); ++a)
                   for (const Point& p : buckets[static_cast<std::size_t>(b * bucketsX + a)])
-                    accumulate<Weight>(s, p.x - x, p.y - y, p.w, reD2, inverseReD, reL2, inverseReL, floor2);
+                    accumulate<Weight>(s, p.x - x, p.y - y, p.w, reach);
               addCorrection(s, d, n);
             }
             out[j * kTileNodes + i] = toShare(s, d, n.x(), n.y());
@@ -322,6 +330,5 @@ std::size_t SolidShareTable::bytes() const noexcept {
   return impl_->tiles.capacity() * sizeof(SolidShare) + impl_->tileIndex.capacity() * sizeof(std::int32_t) +
          impl_->correction.capacity() * sizeof(FlatCorrection);
 }
-std::size_t SolidShareTable::nodes() const noexcept { return impl_->tiles.size(); }
 
 }  // namespace wcmps

@@ -68,7 +68,6 @@ class SolidShareTable {
   [[nodiscard]] SolidShare flatLattice(double d) const;
 
   [[nodiscard]] std::size_t bytes() const noexcept;
-  [[nodiscard]] std::size_t nodes() const noexcept;
 
  private:
   struct Impl;
