@@ -23,7 +23,8 @@ constexpr int kCutSplit = 4;
 
 constexpr std::array kFields{&SolidShare::n,   &SolidShare::mx,  &SolidShare::my,  &SolidShare::sx,         &SolidShare::sy,
                              &SolidShare::mxx, &SolidShare::mxy, &SolidShare::myy, &SolidShare::gx,         &SolidShare::gy,
-                             &SolidShare::nLaplacian, &SolidShare::distance, &SolidShare::nx, &SolidShare::ny};
+                             &SolidShare::nLaplacian, &SolidShare::distance, &SolidShare::nx, &SolidShare::ny,
+                             &SolidShare::curvature};
 
 // The sums in double while they are accumulated.
 struct Sums {
@@ -52,7 +53,7 @@ void accumulate(Sums& s, double rx, double ry, double w, const Reach& k) {
   if (r2 < k.reL2) s.nL += Weight::inside(r2, k.inverseReL) * w;
 }
 
-SolidShare toShare(const Sums& s, double distance, double nx, double ny) {
+SolidShare toShare(const Sums& s, double distance, double nx, double ny, double curvature = 0.0) {
   SolidShare out;
   out.n = static_cast<float>(s.n);
   out.mx = static_cast<float>(s.mx), out.my = static_cast<float>(s.my);
@@ -62,6 +63,7 @@ SolidShare toShare(const Sums& s, double distance, double nx, double ny) {
   out.nLaplacian = static_cast<float>(s.nL);
   out.distance = static_cast<float>(distance);
   out.nx = static_cast<float>(nx), out.ny = static_cast<float>(ny);
+  out.curvature = static_cast<float>(curvature);
   return out;
 }
 
@@ -103,6 +105,14 @@ struct SolidShareTable::Impl {
     const double gy = walls.fluidSide({x, y + step}) - walls.fluidSide({x, y - step});
     const double g = std::hypot(gx, gy);
     return g > 0.0 ? Vec2(gx / g, gy / g) : Vec2(0.0, 1.0);
+  }
+
+  // div n = the Laplacian of the distance to the walls, over a stencil of dl/2.
+  [[nodiscard]] double curvatureAt(double x, double y) const {
+    const double step = 0.5 * dl;
+    const double sum = walls.fluidSide({x + step, y}) + walls.fluidSide({x - step, y}) + walls.fluidSide({x, y + step}) +
+                       walls.fluidSide({x, y - step});
+    return (sum - 4.0 * walls.fluidSide({x, y})) / (step * step);
   }
 
   // Sums over a set of weighted points around a particle at the origin.
@@ -210,7 +220,7 @@ struct SolidShareTable::Impl {
     const double d = walls.fluidSide({x, y});
     const Vec2 n = normalAt(x, y, 0.5 * h);
     addCorrection(s, d, n);
-    return toShare(s, d, n.x(), n.y());
+    return toShare(s, d, n.x(), n.y(), curvatureAt(x, y));
   }
 
   void build(const std::vector<WallSpec>& wallSpecs) {
@@ -289,7 +299,7 @@ struct SolidShareTable::Impl {
                     accumulate<Weight>(s, p.x - x, p.y - y, p.w, reach);
               addCorrection(s, d, n);
             }
-            out[j * kTileNodes + i] = toShare(s, d, n.x(), n.y());
+            out[j * kTileNodes + i] = toShare(s, d, n.x(), n.y(), d > deepest && d < farthest ? curvatureAt(x, y) : 0.0);
           }
       }
     });

@@ -37,6 +37,10 @@ struct SolidShare {
   float nLaplacian = 0.0f;               // sum W at the Laplacian's radius
   float distance = std::numeric_limits<float>::infinity();  // to the wall line, > 0 on the fluid side
   float nx = 0.0f, ny = 0.0f;            // unit normal of the nearest wall, into the fluid
+  // div n, the curvature of the wall's offset curve through the point (1/(R + d) beside a
+  // convex wall of radius R, 0 beside a flat one, < 0 beside a concave one); taken over a
+  // stencil of dl/2, so that a bed drawn as a polyline reads as the curve it samples.
+  float curvature = 0.0f;
   [[nodiscard]] bool nearWall() const noexcept { return distance < std::numeric_limits<float>::infinity(); }
 };
 

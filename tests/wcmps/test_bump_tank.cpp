@@ -111,8 +111,9 @@ TEST(BumpTank, GeneralizedWallsSmallBump) { expectHeldWithinOnePercent(2.1 * kDl
 TEST(BumpTank, GeneralizedWallsLargeBump) { expectHeldWithinOnePercent(5.04 * kDl, kGeneralized, "generalized"); }
 TEST(BumpTank, FittedWallPressureSmallBump) { expectHeldWithinOnePercent(2.1 * kDl, kFitted, "fitted"); }
 
-// The walls from the solid itself (walls = "integrated"): no wall particles (measured +0.62 %
-// at R = 2.1 dl, +0.33 % at 5.04 dl).
+// The walls from the solid itself (walls = "integrated"): no wall particles (measured +0.37 %
+// at R = 2.1 dl, -0.10 % at 5.04 dl with the kinematic mirror; +0.62 / +0.33 % with the
+// acceleration mirror).
 const std::string kIntegrated = kFitted + "\nwalls = \"integrated\"";
 TEST(BumpTank, IntegratedWallsSmallBump) { expectHeldWithinOnePercent(2.1 * kDl, kIntegrated, "integrated"); }
 TEST(BumpTank, IntegratedWallsLargeBump) { expectHeldWithinOnePercent(5.04 * kDl, kIntegrated, "integrated"); }

@@ -32,18 +32,21 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 using namespace wcmps;
 
 namespace {
 constexpr int kLinePoints = 7;  // x = 0.2 ... 0.8 m across the 1 m tank
-}
 
-TEST(Hydrostatic, SettlesToRhoGH) {
+// The case file with `overrides` (label: what they are), run to 3 s.
+void expectSettlesToRhoGH(std::vector<std::string> overrides, const char* label) {
   // Sampled over 2-3 s: until about 2 s the start-up noise (std 120 Pa at a point
   // over 1-2 s, 45 Pa over 2-3 s, measured) still moves the means by several percent.
-  const CaseConfig c = loadCase(test::sourcePath("mpsCases/hydrostatic.toml"), {"time.end_time = 3.0"});
+  overrides.emplace_back("time.end_time = 3.0");
+  const CaseConfig c = loadCase(test::sourcePath("mpsCases/hydrostatic.toml"), overrides);
+  std::printf("[ %s ]\n", label);
   Particles initial = buildParticles(c);
   const std::size_t fluidCount = initial.count(Kind::Fluid);
   // The surface the pressure is measured against: the time-mean top of the interior
@@ -102,6 +105,7 @@ TEST(Hydrostatic, SettlesToRhoGH) {
   };
   double energyEarly = 0.0, energyLate = 0.0;  // summed over the two halves of the window
   double nextSample = settle;
+  std::vector<double> deepest;  // the row fit at the deepest line, every sample
   while (solver.time() < c.endTime) {
     ASSERT_FALSE(solver.step().has_value()) << "the still tank went unstable";
     if (solver.time() >= nextSample) {
@@ -115,6 +119,7 @@ TEST(Hydrostatic, SettlesToRhoGH) {
         weightSum[k] += weightAbove(solver.particles(), c.probes[k].position.y());
         fitSum[k] += rowFit(solver.particles(), c.probes[k].position.y());
       }
+      deepest.push_back(rowFit(solver.particles(), c.probes.back().position.y()));
       ++samples;
       (solver.time() < 0.5 * (settle + c.endTime) ? energyEarly : energyLate) += kineticEnergy(solver.particles());
       nextSample += sampleEvery;
@@ -154,4 +159,23 @@ TEST(Hydrostatic, SettlesToRhoGH) {
   // Still water calms down: the start-up noise decays (it does not feed itself, as it
   // does with the Minimum gradient form).
   EXPECT_LT(energyLate, energyEarly);
+  // ... and its pressure with it: the deepest line's std over the window within 1 % of
+  // rho g H (a quarter-wave acoustic mode that the walls pumped read 7 % and growing).
+  double mean = 0.0, square = 0.0;
+  for (const double p : deepest) mean += p / static_cast<double>(deepest.size());
+  for (const double p : deepest) square += (p - mean) * (p - mean) / static_cast<double>(deepest.size());
+  const double depthPressure = c.density * 9.81 * surface;
+  std::printf("[ ringing ] std of the deepest line %.1f Pa, %.2f %% of rho g H\n", std::sqrt(square),
+              100.0 * std::sqrt(square) / depthPressure);
+  EXPECT_LT(std::sqrt(square), 0.01 * depthPressure);
+}
+
+}  // namespace
+
+TEST(Hydrostatic, SettlesToRhoGH) { expectSettlesToRhoGH({}, "the case file"); }
+
+// The walls from the solid itself, with their default (kinematic) mirror; the acceleration
+// mirror pumps a quarter-wave acoustic mode here (docs/validation/generalized-walls.md).
+TEST(Hydrostatic, IntegratedWallsSettleToRhoGH) {
+  expectSettlesToRhoGH({"mps.scheme = \"generalized\"", "mps.walls = \"integrated\""}, "integrated walls");
 }

@@ -225,8 +225,10 @@ TEST(PotentialVortex, FittedWallPressureAtTheCrestRadius) {
   expectGeneralizedKeepsTheVortex(turnFiveTimes(2.4 * 2.1 * kDl, kFitted, "fitted"));
 }
 
-// The walls from the solid itself (walls = "integrated", no wall particles) at the default
-// kernel's radius and the crest's.
+// The walls from the solid itself (walls = "integrated", no wall particles, the kinematic
+// mirror: along the inner wall's normal the vortex's rho u_t^2 / r) at the default kernel's
+// radius and the crest's (measured: circulation +0.21 / -0.61 %, first row 0.64 / 0.59 dl;
+// inner rows' head +2.7 / -22 % of u_R^2 / 2 against the core's, as every wall model's).
 const std::string kIntegrated = kFitted + "\nwalls = \"integrated\"";
 TEST(PotentialVortex, IntegratedWallsAtTheDefaultKernelRadius) {
   expectGeneralizedKeepsTheVortex(turnFiveTimes(2.1 * kDl, kIntegrated, "integrated"));

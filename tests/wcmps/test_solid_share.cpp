@@ -74,6 +74,41 @@ TEST(SolidShare, FlatWallEqualsTheDummyLattice) {
   }
 }
 
+// The curvature of the offset curve through a point (the kinematic mirror's kappa): 0 over a
+// flat wall, 1 / (R + d) beside a convex circle of radius R and -1 / (R - d) inside a concave
+// one, read from the table at distances d of 0.5-3 dl. The arcs are polylines of 1.2 mm
+// segments (about a WES crest's) and the stencil dl/2 reads them as the curves they sample;
+// what is left (1.4 % at most, measured) is the stencil's and the facets' error.
+TEST(SolidShare, CurvatureOfTheOffsetCurve) {
+  const double dl = 0.01, radius = 0.05;
+  const SolidShareSettings s{.spacing = dl, .reDensity = 3.5 * dl, .reLaplacian = 3.5 * dl, .layerShift = 0.5,
+                             .shape = KernelShape::Wendland};
+  // An arc of a circle over 0-2.5 rad, counter-clockwise (its left is the inside).
+  auto arc = [](double r, bool fluidOutside) {
+    WallSpec w{"arc", {}, !fluidOutside};
+    const int segments = static_cast<int>(std::ceil(2.5 * r / 1.2e-3));
+    for (int k = 0; k <= segments; ++k) {
+      const double a = 2.5 * k / segments;
+      w.points.emplace_back(r * std::cos(a), r * std::sin(a));
+    }
+    return w;
+  };
+  const SolidShareTable flat({{"floor", {Vec2(-0.2, 0.0), Vec2(0.2, 0.0)}, true}}, s);
+  const SolidShareTable convex({arc(radius, true)}, s);
+  const SolidShareTable concave({arc(2.0 * radius, false)}, s);
+  double worst = 0.0;
+  for (double d : {0.5, 1.0, 2.0, 3.0})
+    for (double angle : {0.6, 1.1, 1.6, 1.9}) {
+      const double c = std::cos(angle), sn = std::sin(angle);
+      EXPECT_NEAR(flat.at(0.1 * c, d * dl).curvature, 0.0, 1e-6);
+      const double out = convex.at((radius + d * dl) * c, (radius + d * dl) * sn).curvature;
+      const double in = concave.at((2.0 * radius - d * dl) * c, (2.0 * radius - d * dl) * sn).curvature;
+      worst = std::max({worst, std::abs(out * (radius + d * dl) - 1.0), std::abs(-in * (2.0 * radius - d * dl) - 1.0)});
+    }
+  std::printf("[ offset curves of R = 5 / 10 dl ] largest relative error of the curvature %.1e\n", worst);
+  EXPECT_LT(worst, 0.03);
+}
+
 // Near each scene's bed (the WES crests with their 2, 10 and 25 mm radii, the curved bed, the
 // still tank's corners), at random points on the fluid side within r_e, the table against a
 // quadrature four times finer at each point (about 40 points a wall and three beside each

@@ -90,8 +90,9 @@ void readMps(TableReader t, CaseConfig& c) {
   c.wallLayout = choice(t, "wall_layout", paper ? WallLayout::BedLine : kDefaults.wallLayout,
                         {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
   c.integratedWalls = choice(t, "walls", kDefaults.integratedWalls, {{"particles", false}, {"integrated", true}});
-  c.pressure.mirrorGravityOnly = choice(t, "wall_mirror", kDefaults.pressure.mirrorGravityOnly,
-                                        {{"acceleration", false}, {"gravity", true}});
+  c.pressure.mirror = choice(t, "wall_mirror", kDefaults.pressure.mirror,
+                            {{"acceleration", WallMirror::Acceleration}, {"gravity", WallMirror::Gravity},
+                             {"kinematic", WallMirror::Kinematic}});
   c.pressure.mirrorGravityX = c.gravity.x(), c.pressure.mirrorGravityY = c.gravity.y();
   c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Fitted : kDefaults.wallPressure,
                           {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated},

@@ -6,6 +6,14 @@
 
 namespace wcmps {
 
+// The gradient of the integrated walls' mirror pressure p_i + grad p . (x - x_i):
+// -rho0 a_p,i, the particle's own last pressure acceleration (Acceleration: it pumps the still
+// tank's acoustic mode); rho0 g alone, Adami et al.'s static wall (Gravity); or along the wall's
+// normal what the wall's kinematics ask of the particle, to follow its offset curve (the
+// centripetal kappa |u_t|^2, kappa from solid_share.hpp) and to stop before it while closing in
+// (u_n^2 / 2d), and the particle's own along the wall (Kinematic, the default).
+enum class WallMirror { Acceleration, Gravity, Kinematic };
+
 // The [mps] keys of the pressure half of the step (the EOS is the case's [eos]). The
 // defaults are the case's: CaseConfig holds one of these and the loader reads it back.
 struct PressureSettings {
@@ -35,10 +43,9 @@ struct PressureSettings {
   // pressure, V = V0 / (1 + p / (rho0 c0^2)) (`[mps] particle_volume = "compressed"`,
   // physics/pressure_term.hpp); 0: every particle at the lattice volume V0.
   double volumeCompressibility = 0.0;
-  // walls = "integrated": the integrated walls' mirror pressure follows the particle's own
-  // last pressure acceleration (false), or the hydrostatic gradient rho0 g alone (true,
-  // `[mps] wall_mirror = "gravity"`: Adami et al.'s static wall); mirrorGravity holds g.
-  bool mirrorGravityOnly = false;
+  // walls = "integrated": the gradient the mirror pressure carries into the solid
+  // (`[mps] wall_mirror`, physics/pressure_term.hpp); mirrorGravity holds g.
+  WallMirror mirror = WallMirror::Kinematic;
   double mirrorGravityX = 0.0, mirrorGravityY = 0.0;
 };
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace wcmps {
 
@@ -15,9 +16,32 @@ namespace {
 // particle whose neighbours lie nearly on one line (a corner of a block still has about 0.25).
 constexpr double kMinCorrectionDeterminant = 0.05;
 
+// The kinematic mirror's stopping term takes a particle nearer the wall line than this (in
+// spacings) at this distance: the first row stands about 0.5 dl off it.
+constexpr double kNearestStop = 0.25;
+
 // A particle's volume over the lattice's V0 at pressure p (particle_volume = "compressed"):
 // rho = rho0 + p / c0^2, the density c0 stands for, at fixed mass.
 [[nodiscard]] double volumeAt(double p, double compressibility) noexcept { return 1.0 / (1.0 + p * compressibility); }
+
+// The pressure acceleration the mirror extends, -grad p / rho0 (wall_mirror, pressure_settings.hpp).
+// nearest: the least wall distance the stopping term below is taken at.
+[[nodiscard]] std::pair<double, double> mirrorAcceleration(const PressureSettings& s, const SolidShare& w, double apx,
+                                                           double apy, double u, double v, double nearest) noexcept {
+  const double gx = s.mirrorGravityX, gy = s.mirrorGravityY;
+  if (s.mirror == WallMirror::Acceleration) return {apx, apy};
+  if (s.mirror == WallMirror::Gravity || !w.nearWall()) return {-gx, -gy};
+  // Along n, what the wall asks of a particle beside it: a . n = -kappa u_t^2, to follow its
+  // offset curve, and u_n^2 / 2d more while it closes in at u_n, to stop before the wall line;
+  // a_p . n = a . n - g . n. Where the solid is concave its offset curves fold (a corner's
+  // bisector) and a particle there does not follow them: kappa = 0.
+  const double nx = w.nx, ny = w.ny, un = u * nx + v * ny;
+  const double ut2 = std::max(u * u + v * v - un * un, 0.0);
+  const double stop = un < 0.0 ? un * un / (2.0 * std::max(static_cast<double>(w.distance), nearest)) : 0.0;
+  const double normal = stop - std::max(static_cast<double>(w.curvature), 0.0) * ut2 - (gx * nx + gy * ny);
+  const double along = apx * nx + apy * ny;
+  return {apx + (normal - along) * nx, apy + (normal - along) * ny};
+}
 }  // namespace
 
 double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
@@ -158,10 +182,8 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       if (solid) {
         // The solid at the mirror pressure p_i - rho0 a_p,i . r, at the particle's own volume.
         const SolidShare& w = (*solid)[i];
-        // The pressure acceleration the mirror extends: the particle's last, or -g (wall_mirror).
         const double vi = compressed ? volume[i] : 1.0;
-        const double apx = s.mirrorGravityOnly ? -s.mirrorGravityX : ps.apx[i];
-        const double apy = s.mirrorGravityOnly ? -s.mirrorGravityY : ps.apy[i];
+        const auto [apx, apy] = mirrorAcceleration(s, w, ps.apx[i], ps.apy[i], ps.u[i], ps.v[i], kNearestStop * k.spacing);
         gx += vi * ((pi - pRef) * w.sx - rho0 * (w.mxx * apx + w.mxy * apy));
         gy += vi * ((pi - pRef) * w.sy - rho0 * (w.mxy * apx + w.myy * apy));
         if constexpr (correct) {

@@ -151,7 +151,7 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
       {"mps.scheme", {c.scheme == Scheme::Default, "\"default\""}},
       {"mps.wall_layout", {c.wallLayout == WallLayout::Geometry, "\"geometry\""}},
       {"mps.walls", {!c.integratedWalls, "\"particles\""}},
-      {"mps.wall_mirror", {!c.pressure.mirrorGravityOnly, "\"acceleration\""}},
+      {"mps.wall_mirror", {c.pressure.mirror == WallMirror::Kinematic, "\"kinematic\""}},
       {"mps.pressure_gradient", {c.pressure.form == PressureGradientForm::Conservative, "\"conservative\""}},
       {"mps.gradient_correction", {!c.pressure.corrected, "false"}},
       {"mps.shifting_velocity_correction", {c.shiftingVelocityCorrection, "true"}},
