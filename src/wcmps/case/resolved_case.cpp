@@ -88,7 +88,12 @@ std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
       << c.reLaplacian << " dl = " << k.reLaplacian << " m (Laplacian)\n";
   out << "n0              " << k.density.n0 << " (r_e density), " << k.laplacian.n0 << " (r_e Laplacian)\n";
   out << "lambda          " << k.laplacian.lambda << " m^2 = " << k.laplacian.lambda / (c.spacing * c.spacing) << " dl^2\n";
-  if (c.integratedWalls) out << "walls           integrated over the solid (no wall particles)\n";
+  if (c.integratedWalls) {
+    const char* mirror = c.pressure.mirror == WallMirror::Kinematic      ? "kinematic"
+                         : c.pressure.mirror == WallMirror::Acceleration ? "acceleration"
+                                                                         : "gravity";
+    out << "walls           integrated over the solid (no wall particles), " << mirror << " mirror\n";
+  }
   else out << "dummy layers    " << c.dummyLayers << "\n";
   out << "beta            " << c.pressure.beta << "\n";
   out << "c0              " << c.eos.c0 << " m/s";

@@ -71,11 +71,11 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
 // Khayyer & Gotoh's corrected MPS), with which the Difference form is exact for a linear
 // pressure on any particle arrangement, a cut kernel at the free surface included.
 // solid (walls = "integrated"): the walls' share from the solid itself, with the mirror
-// pressure p_w(x) = p_i + grad p_i . (x - x_i), grad p_i = -rho0 (the particle's last pressure
-// acceleration), the generalized walls' extension taken from the particle itself (after
-// Adami et al. 2012 and polygon-wall MPS): the solid's part of the sum is then
-// (p_i - pRef) sum_solid e r + rho0 (sum_solid e r r^T) a_p,i, two looked-up moments; with
-// s.mirrorGravityOnly (`wall_mirror = "gravity"`) a_p,i = -g, the hydrostatic gradient. The
+// pressure p_w(x) = p_i + grad p . (x - x_i), the generalized walls' extension taken from the
+// particle itself (after Adami et al. 2012 and polygon-wall MPS): the solid's part of the sum is
+// then (p_i - pRef) sum_solid e r + rho0 (sum_solid e r r^T) a_m,i, two looked-up moments, with
+// a_m = -grad p / rho0 as s.mirror chooses (pressure_settings.hpp: the wall's kinematics along
+// its normal and the particle's last pressure acceleration along the wall by default). The
 // artificial pressure has no wall pairs there.
 void pressureAcceleration(const Particles& ps, const NeighbourList& list, const OperatorConstants& k, double rho0,
                           const PressureSettings& s, Scratch& scratch, const std::vector<SolidShare>* solid = nullptr);
