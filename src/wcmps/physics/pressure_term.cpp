@@ -180,7 +180,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
                                                                      : -pi;
       double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
       if (solid) {
-        // The solid at the mirror pressure p_i - rho0 a_p,i . r, at the particle's own volume.
+        // The solid at the mirror pressure p_i - rho0 a_m,i . r, at the particle's own volume.
         const SolidShare& w = (*solid)[i];
         const double vi = compressed ? volume[i] : 1.0;
         const auto [apx, apy] = mirrorAcceleration(s, w, ps.apx[i], ps.apy[i], ps.u[i], ps.v[i], kNearestStop * k.spacing);
