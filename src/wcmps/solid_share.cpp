@@ -107,12 +107,13 @@ struct SolidShareTable::Impl {
     return g > 0.0 ? Vec2(gx / g, gy / g) : Vec2(0.0, 1.0);
   }
 
-  // div n = the Laplacian of the distance to the walls, over a stencil of dl/2.
-  [[nodiscard]] double curvatureAt(double x, double y) const {
+  // div n = the Laplacian of the distance to the walls, over a stencil of dl/2 (d: the
+  // distance at the point itself, already at hand).
+  [[nodiscard]] double curvatureAt(double x, double y, double d) const {
     const double step = 0.5 * dl;
     const double sum = walls.fluidSide({x + step, y}) + walls.fluidSide({x - step, y}) + walls.fluidSide({x, y + step}) +
                        walls.fluidSide({x, y - step});
-    return (sum - 4.0 * walls.fluidSide({x, y})) / (step * step);
+    return (sum - 4.0 * d) / (step * step);
   }
 
   // Sums over a set of weighted points around a particle at the origin.
@@ -220,7 +221,7 @@ struct SolidShareTable::Impl {
     const double d = walls.fluidSide({x, y});
     const Vec2 n = normalAt(x, y, 0.5 * h);
     addCorrection(s, d, n);
-    return toShare(s, d, n.x(), n.y(), curvatureAt(x, y));
+    return toShare(s, d, n.x(), n.y(), curvatureAt(x, y, d));
   }
 
   void build(const std::vector<WallSpec>& wallSpecs) {
@@ -291,6 +292,7 @@ struct SolidShareTable::Impl {
             const double d = walls.fluidSide({x, y});
             const Vec2 n = normalAt(x, y, 0.5 * h);
             Sums s;
+            double curvature = 0.0;
             if (d > deepest && d < farthest) {
               const long bx = static_cast<long>((x - x0) / bucket), by = static_cast<long>((y - y0) / bucket);
               for (long b = std::max(0L, by - 1); b <= std::min(bucketsY - 1, by + 1); ++b)
@@ -298,8 +300,9 @@ struct SolidShareTable::Impl {
                   for (const Point& p : buckets[static_cast<std::size_t>(b * bucketsX + a)])
                     accumulate<Weight>(s, p.x - x, p.y - y, p.w, reach);
               addCorrection(s, d, n);
+              curvature = curvatureAt(x, y, d);
             }
-            out[j * kTileNodes + i] = toShare(s, d, n.x(), n.y(), d > deepest && d < farthest ? curvatureAt(x, y) : 0.0);
+            out[j * kTileNodes + i] = toShare(s, d, n.x(), n.y(), curvature);
           }
       }
     });
