@@ -41,6 +41,7 @@ import sys
 from pathlib import Path
 
 from .common import ROOT, fmt
+from .scenes import load_scene, wes_coefficient
 
 # The pages scanned when none is named.
 DEFAULT_PAGES = ("README.md", "docs/validation/*.md", "docs/user-guide/*.md")
@@ -129,12 +130,26 @@ def _g(x, digits=3):
 METHODS = (("mps", "WC-MPS"), ("vof", "interFoam"))
 
 
+def _wes_error(scene_name, c):
+    """C's error in % against WES at its own H_e = (q/C)^(2/3) on an ogee scene, else None."""
+    try:
+        scene = load_scene(scene_name)
+    except (FileNotFoundError, KeyError):
+        return None
+    hd = (scene.bed or {}).get("design_head")
+    if not hd or not scene.discharge or not c:
+        return None
+    he = (scene.discharge / c) ** (2.0 / 3.0)
+    return 100.0 * (c / wes_coefficient(he, hd) - 1.0)
+
+
 def status_table(results, scenes, level="medium"):
     """(markdown, newest runs.csv path or None, missing scenes) of the README's status table.
 
-    One row per scene and method at `level`: C = q/H_e^1.5 at the head gauge (ogees) or the
-    upstream depth (curved beds), the nappe's RMSE against its reference (the comparison tool's
-    metrics are in SI units, compare/README.md; shown in mm), and CPU seconds."""
+    One row per scene and method at `level`: C = q/H_e^1.5 at the head gauge with its error
+    against WES at that H_e (ogees) or the upstream depth (curved beds), the nappe's RMSE
+    against its reference (the comparison tool's metrics are in SI units, compare/README.md;
+    shown in mm), CPU seconds and CPU seconds per simulated second."""
     rows, newest, missing = [], None, []
     for scene in scenes:
         path = Path(results) / scene / "runs.csv"
@@ -149,16 +164,23 @@ def status_table(results, scenes, level="medium"):
             r = next((r for r in runs if r.get("method") == method and r.get("status") == "ok"
                       and not r.get("run", "").endswith("_cartesian")), None)
             if r is None:
-                rows.append(f"| {scene} | {label} | not run | | | |")
+                rows.append(f"| {scene} | {label} | not run | | | | |")
                 continue
             c = _float(r.get("hyd.discharge_coefficient"))
             depth = _float(r.get("hyd.upstream_depth_m"))
             nappe = _float(r.get("ref.nappe.rmse"))
-            result = f"C {_g(c)}" if c is not None else (f"depth {_g(depth, 4)} m" if depth is not None else "")
+            cpu, sim = _float(r.get("cpu_s")), _float(r.get("sim_time_s"))
+            if c is not None:
+                err = _wes_error(scene, c)
+                result = f"C {_g(c)}" + (f" ({err:+.1f} % vs WES)" if err is not None else "")
+            else:
+                result = f"depth {_g(depth, 4)} m" if depth is not None else ""
+            per_s = _g(cpu / sim) if cpu is not None and sim else ""
             rows.append(f"| {scene} | {label} | {_g(_float(r.get('spacing_m')))} | {result} | "
-                        f"{_g(nappe * 1000) if nappe is not None else ''} | {_g(_float(r.get('cpu_s')))} |")
-    head = ["| scene | method | Δl or h [m] | C = q/H_e^1.5, or upstream depth | nappe RMSE vs USACE [mm] | CPU [s] |",
-            "|---|---|---|---|---|---|"]
+                        f"{_g(nappe * 1000) if nappe is not None else ''} | {_g(cpu)} | {per_s} |")
+    head = ["| scene | method | Δl or h [m] | C = q/H_e^1.5, or upstream depth | nappe RMSE vs USACE [mm] "
+            "| CPU [s] | CPU per simulated s |",
+            "|---|---|---|---|---|---|---|"]
     return "\n".join(head + rows), newest, missing
 
 

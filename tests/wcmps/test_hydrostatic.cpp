@@ -10,8 +10,10 @@
 // water's volume gives. The pressure on a line is a row-cancelling least-squares fit (as
 // the accuracy battery's); the kernel-interpolated line is printed too (it reads 3.7-3.9 %
 // low at 3/4 depth, six rows over the floor, where the rows alternate). Measured, 2-3 s:
-//   conservative gradient (default): fit +0.10 / -0.52 / +0.12 % of the weight above
-//     (+4.2 / +2.2 / +2.2 % of rho g (S - y));
+//   the default (generalized) scheme: fit +0.64 / +0.28 / +0.04 % of the weight above
+//     (+0.25 / +0.18 / +0.14 % of rho g (S - y)), the deepest line's std 0.16 % of rho g H;
+//   the summation scheme (the conservative gradient): fit +0.74 / +0.78 / +1.22 % of the
+//     weight (+4.5 / +2.5 / +2.3 % of rho g (S - y)), std 0.52 %;
 //   symmetric form (the paper's): -1.85 / -1.95 / -1.38 % of the weight
 //     (+1.3 / +0.0 / +0.4 % of rho g (S - y): a low S and a low pressure cancel).
 //
@@ -172,10 +174,14 @@ void expectSettlesToRhoGH(std::vector<std::string> overrides, const char* label)
 
 }  // namespace
 
-TEST(Hydrostatic, SettlesToRhoGH) { expectSettlesToRhoGH({}, "the case file"); }
+TEST(Hydrostatic, SettlesToRhoGH) { expectSettlesToRhoGH({}, "the case file, the default scheme"); }
+
+TEST(Hydrostatic, SummationSchemeSettlesToRhoGH) {
+  expectSettlesToRhoGH({"mps.scheme = \"summation\""}, "the summation scheme");
+}
 
 // The walls from the solid itself, with their default (kinematic) mirror; the acceleration
 // mirror pumps a quarter-wave acoustic mode here (docs/validation/generalized-walls.md).
 TEST(Hydrostatic, IntegratedWallsSettleToRhoGH) {
-  expectSettlesToRhoGH({"mps.scheme = \"generalized\"", "mps.walls = \"integrated\""}, "integrated walls");
+  expectSettlesToRhoGH({"mps.walls = \"integrated\""}, "integrated walls");
 }

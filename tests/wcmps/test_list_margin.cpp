@@ -95,7 +95,8 @@ TEST(ListMargin, ListsHoldEveryPairWithinTheRadiusAfterTheStep) {
 }
 
 TEST(ListMargin, NearAndWholeListsHoldTheirRadiiWithUnequalRadii) {
-  const CaseConfig c = loadCase(test::sourcePath("mpsCases/damBreak.toml"), {"particles.spacing=0.04", "time.end_time=0.45"});
+  const CaseConfig c = loadCase(test::sourcePath("mpsCases/damBreak.toml"),
+                                {"particles.spacing=0.04", "mps.scheme=\"summation\"", "time.end_time=0.45"});
   ASSERT_GT(c.reLaplacianMetres(), c.reDensityMetres());
   const Checked done = runChecking(c, 40);
   EXPECT_GT(done.checks, 10);

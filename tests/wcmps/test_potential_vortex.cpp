@@ -150,6 +150,8 @@ VortexReading turnFiveTimes(double inner, const std::string& mps, const char* la
 // pressure into the solid, and the preset itself, whose walls take the fitted extension.
 const std::string kGeneralized = "scheme = \"generalized\"\nwall_pressure = \"generalized\"";
 const std::string kFitted = "scheme = \"generalized\"";
+// The summation scheme's wall and dummy particles with their own EOS pressure.
+const std::string kDummyLayers = "scheme = \"summation\"";
 
 // What the generalized walls keep (measured: circulation -0.8 / -3.7 / -3.6 % at R = 2.1 /
 // 5.04 / 10.5 dl, the first row 0.56-0.64 dl off the wall line) and how much more the dummy
@@ -200,10 +202,10 @@ double rigidRotationLoss(double courant) {
 
 }  // namespace
 
-TEST(PotentialVortex, InnerRadiusOfTheDefaultKernel) {
+TEST(PotentialVortex, InnerRadiusOfTheSummationKernel) {
   const double radius = 2.1 * kDl;
   const VortexReading g = turnFiveTimes(radius, kGeneralized, "generalized");
-  const VortexReading d = turnFiveTimes(radius, "", "dummy layers");
+  const VortexReading d = turnFiveTimes(radius, kDummyLayers, "dummy layers");
   expectGeneralizedKeepsTheVortex(g);
   EXPECT_LT(std::abs(g.circulationError), std::abs(d.circulationError) / 3.0) << "the dummy layers lose the circulation";
 }
@@ -211,7 +213,7 @@ TEST(PotentialVortex, InnerRadiusOfTheDefaultKernel) {
 TEST(PotentialVortex, InnerRadiusOfTheCrest) {
   const double radius = 2.4 * 2.1 * kDl;
   const VortexReading g = turnFiveTimes(radius, kGeneralized, "generalized");
-  const VortexReading d = turnFiveTimes(radius, "", "dummy layers");
+  const VortexReading d = turnFiveTimes(radius, kDummyLayers, "dummy layers");
   expectGeneralizedKeepsTheVortex(g);
   EXPECT_LT(std::abs(g.circulationError), std::abs(d.circulationError) / 3.0) << "the dummy layers lose the circulation";
 }
@@ -226,11 +228,11 @@ TEST(PotentialVortex, FittedWallPressureAtTheCrestRadius) {
 }
 
 // The walls from the solid itself (walls = "integrated", no wall particles, the kinematic
-// mirror: along the inner wall's normal the vortex's rho u_t^2 / r) at the default kernel's
+// mirror: along the inner wall's normal the vortex's rho u_t^2 / r) at the summation kernel's
 // radius and the crest's (measured: circulation +0.21 / -0.61 %, first row 0.64 / 0.59 dl;
 // inner rows' head +2.7 / -22 % of u_R^2 / 2 against the core's, as every wall model's).
 const std::string kIntegrated = kFitted + "\nwalls = \"integrated\"";
-TEST(PotentialVortex, IntegratedWallsAtTheDefaultKernelRadius) {
+TEST(PotentialVortex, IntegratedWallsAtTheSummationKernelRadius) {
   expectGeneralizedKeepsTheVortex(turnFiveTimes(2.1 * kDl, kIntegrated, "integrated"));
 }
 TEST(PotentialVortex, IntegratedWallsAtTheCrestRadius) {

@@ -152,8 +152,11 @@ bool bitIdentical(const Particles& a, const Particles& b) {
 // written before the scheme became a preset, so these tests also pin that the preset
 // reproduces it.
 const std::vector<std::string> kDamBreak{"particles.spacing=0.05", "mps.scheme=\"paper\""};
-// The project's default scheme (walls at the geometry).
-const std::vector<std::string> kDamBreakDefault{"particles.spacing=0.05"};
+// The summation scheme (walls at the geometry, the conservative gradient), the project's
+// default before the generalized scheme; its references keep their names ("_default").
+const std::vector<std::string> kDamBreakSummation{"particles.spacing=0.05", "mps.scheme=\"summation\""};
+// The default scheme, generalized.
+const std::vector<std::string> kDamBreakGeneralized{"particles.spacing=0.05"};
 
 }  // namespace
 
@@ -164,10 +167,17 @@ TEST(Regression, DamBreakMatchesReference) {
                         Tolerance{});
 }
 
-TEST(Regression, DamBreakDefaultSchemeMatchesReference) {
-  const Particles ps = runSteps("mpsCases/damBreak.toml", kDamBreakDefault, 500, 2);
-  checkAgainstReference("dam_break_dl005_500_default", "mpsCases/damBreak.toml, particles.spacing=0.05, scheme default, 500 steps",
+TEST(Regression, DamBreakSummationSchemeMatchesReference) {
+  const Particles ps = runSteps("mpsCases/damBreak.toml", kDamBreakSummation, 500, 2);
+  checkAgainstReference("dam_break_dl005_500_default", "mpsCases/damBreak.toml, particles.spacing=0.05, scheme summation, 500 steps",
                         ps, Tolerance{});
+}
+
+TEST(Regression, DamBreakDefaultSchemeMatchesReference) {
+  const Particles ps = runSteps("mpsCases/damBreak.toml", kDamBreakGeneralized, 500, 2);
+  checkAgainstReference("dam_break_dl005_500_generalized",
+                        "mpsCases/damBreak.toml, particles.spacing=0.05, the default scheme (generalized), 500 steps", ps,
+                        Tolerance{});
 }
 
 // The other two pressure-gradient forms, 200 steps each.
@@ -188,9 +198,10 @@ TEST(Regression, ChannelWithWallLawMatchesReference) {
       runSteps("mpsCases/channel.toml", {"particles.spacing=0.02", "turbulence.wall_law=true", "mps.scheme=\"paper\""}, 500, 2);
   checkAgainstReference("channel_dl002_walllaw_500", "mpsCases/channel.toml, particles.spacing=0.02, wall_law, scheme paper, 500 steps",
                         ps, Tolerance{});
-  const Particles geo = runSteps("mpsCases/channel.toml", {"particles.spacing=0.02", "turbulence.wall_law=true"}, 500, 2);
+  const Particles geo =
+      runSteps("mpsCases/channel.toml", {"particles.spacing=0.02", "turbulence.wall_law=true", "mps.scheme=\"summation\""}, 500, 2);
   checkAgainstReference("channel_dl002_walllaw_500_default",
-                        "mpsCases/channel.toml, particles.spacing=0.02, wall_law, scheme default, 500 steps", geo, Tolerance{});
+                        "mpsCases/channel.toml, particles.spacing=0.02, wall_law, scheme summation, 500 steps", geo, Tolerance{});
 }
 
 // Same thread count, same bits: two runs of the dam break on 2 threads.

@@ -73,16 +73,24 @@ enum class Tension { Zero, Keep, Interior };
 //    (physics/pressure_evolution.hpp); no surface flag enters the pressure.
 enum class DensityModel { Summation, Continuity };
 
-// The paper's scheme, the project's default and the generalized-wall scheme, as presets
-// of the keys above and below.
-//  Generalized: the pressure evolved by the continuity equation with its own diffusion and
-//    relaxed to the volume where the kernel is full, generalized walls (every solid layer
-//    carries the fluid's pressure, extended by a linear fit: WallPressure::Fitted), tension
-//    kept to a floor with Monaghan's artificial pressure against clumping under it
-//    (PressureSettings::tensileCorrection), each particle's volume in the pressure force
-//    at its pressure (PressureSettings::volumeCompressibility), and the Wendland
-//    weight over 3.5 dl for every sum (mpsCases/README.md, the [mps] table).
-enum class Scheme { Default, Paper, Generalized };
+// The schemes, as presets of the keys above and below (mpsCases/README.md, the [mps] table).
+//  Generalized, the default: the pressure evolved by the continuity equation with its own
+//    diffusion and relaxed to the volume where the kernel is full, generalized walls (every
+//    solid layer carries the fluid's pressure, extended by a linear fit:
+//    WallPressure::Fitted), tension kept to a floor with Monaghan's artificial pressure
+//    against clumping under it (PressureSettings::tensileCorrection), each particle's volume
+//    in the pressure force at its pressure (PressureSettings::volumeCompressibility), and
+//    the Wendland weight over 3.5 dl for every sum.
+//  Summation: the pressure from the number density's sum through the equation of state,
+//    zero on the free surface, wall and dummy particles with their own EOS pressure, the MPS
+//    weight over 2.1 / 3.1 dl, the walls at the geometry and the conservative gradient: the
+//    values of CaseConfig's member initialisers below.
+//  Paper: Summation with the paper's own wall layout, gradient and time step.
+enum class Scheme { Summation, Paper, Generalized };
+// What a case that names no scheme gets: the generalized scheme reads C within a few
+// per cent of WES on the ogees where the summation scheme is 9-14 % low
+// (docs/validation/generalized-walls.md).
+inline constexpr Scheme kDefaultScheme = Scheme::Generalized;
 
 struct FluidBlock {
   Vec2 min{0.0, 0.0};
@@ -141,7 +149,7 @@ struct CaseConfig {
   KernelShape kernel = KernelShape::Mps;  // the weight of every sum (kernel.hpp)
   PressureSettings pressure;  // beta, surface asymmetry, gradient form, wall force, correction
   int dummyLayers = 0;  // resolved: enough to fill the largest r_e
-  Scheme scheme = Scheme::Default;
+  Scheme scheme = Scheme::Summation;  // the members' own values; a case file gets kDefaultScheme
   WallLayout wallLayout = WallLayout::Geometry;
   // `walls = "integrated"`: no wall or dummy particles; the walls' share of every sum from
   // the solid itself (solid_share.hpp) and a mirror pressure and velocity against it.

@@ -29,7 +29,8 @@ void readParticles(TableReader t, CaseConfig& c) {
   t.finish();
 }
 
-// The defaults of the keys below are CaseConfig's own (case.hpp), read back here.
+// The defaults of the keys below are CaseConfig's own (case.hpp), read back here: the
+// summation scheme's; a preset (readMps) chooses others.
 const CaseConfig kDefaults{};
 
 // A key whose value is one of `names` (in the order the error message lists them);
@@ -73,8 +74,10 @@ constexpr double kGeneralizedTensileCorrection = 0.2;  // epsilon of the artific
 void readMps(TableReader t, CaseConfig& c) {
   // The scheme is a preset: it chooses the defaults of the keys below, each of which
   // may still be set on its own.
-  c.scheme = choice(t, "scheme", kDefaults.scheme,
-                    {{"default", Scheme::Default}, {"paper", Scheme::Paper}, {"generalized", Scheme::Generalized}});
+  if (t.has("scheme") && t.string("scheme") == "default")
+    t.fail("scheme", "\"default\" is now called \"summation\" (the default scheme is \"generalized\")");
+  c.scheme = choice(t, "scheme", kDefaultScheme,
+                    {{"generalized", Scheme::Generalized}, {"summation", Scheme::Summation}, {"paper", Scheme::Paper}});
   const bool generalized = c.scheme == Scheme::Generalized;
   c.kernel = choice(t, "kernel", generalized ? KernelShape::Wendland : kDefaults.kernel,
                     {{"mps", KernelShape::Mps}, {"wendland", KernelShape::Wendland}});

@@ -68,6 +68,14 @@ double paperNumber(const std::string& cell) {
   return at == std::string::npos ? leadingNumber(cell) : leadingNumber(cell.substr(at + 7));
 }
 
+// "3.5 (summation and paper: 2.1)" -> "2.1"; the cell itself without such a part.
+std::string summationValue(const std::string& cell) {
+  const std::string tag = "(summation and paper: ";
+  const auto at = cell.find(tag);
+  if (at == std::string::npos) return cell;
+  return cell.substr(at + tag.size(), cell.find(')', at) - at - tag.size());
+}
+
 }  // namespace
 
 TEST(CaseDefaults, TheReadmePrintsTheLoadersDefaults) {
@@ -79,7 +87,7 @@ TEST(CaseDefaults, TheReadmePrintsTheLoadersDefaults) {
     const CaseConfig c = loadCase(test::sourcePath("mpsCases/hydrostatic.toml"),
                                   paper ? std::vector<std::string>{"mps.scheme=\"paper\""} : std::vector<std::string>{});
     auto number = [&](const std::string& key) { return paper ? paperNumber(readme.at(key)) : leadingNumber(readme.at(key)); };
-    SCOPED_TRACE(paper ? "scheme paper" : "scheme default");
+    SCOPED_TRACE(paper ? "scheme paper" : "the default scheme");
     EXPECT_DOUBLE_EQ(c.timeControl.courant, number("time.courant"));
     EXPECT_DOUBLE_EQ(c.timeControl.viscousFactor, number("time.viscous_factor"));
     EXPECT_DOUBLE_EQ(c.timeControl.accelerationFactor, number("time.acceleration_factor"));
@@ -92,22 +100,36 @@ TEST(CaseDefaults, TheReadmePrintsTheLoadersDefaults) {
   }
 }
 
-// The generalized preset's numbers: every "(generalized: X)" of the [mps] table is the value
-// the loader sets with `scheme = "generalized"`.
-TEST(CaseDefaults, TheReadmePrintsTheGeneralizedPresetsNumbers) {
+// The summation and paper presets' values: every "(summation and paper: X)" of the [mps]
+// table is what the loader sets with `scheme = "summation"` and with `scheme = "paper"`.
+TEST(CaseDefaults, TheReadmePrintsTheSummationPresetsValues) {
   const auto readme = readmeDefaults();
-  const CaseConfig c = loadCaseText(kMinimalCase + "[mps]\nscheme = \"generalized\"\n", "minimal.toml");
-  const std::map<std::string, double> numbers = {
-      {"mps.re_number_density", c.reDensity},   {"mps.re_laplacian", c.reLaplacian},
-      {"mps.tension_floor", c.tensionFloorFraction}, {"mps.volume_relaxation", c.volumeRelaxation},
-      {"mps.tensile_correction", c.pressure.tensileCorrection},
-  };
-  for (const auto& [key, value] : numbers) {
-    ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
-    const std::string& cell = readme.at(key);
-    const auto at = cell.find("generalized: ");
-    ASSERT_NE(at, std::string::npos) << key << ": README gives no generalized value: " << cell;
-    EXPECT_DOUBLE_EQ(value, leadingNumber(cell.substr(at + 13))) << key;
+  for (const char* scheme : {"summation", "paper"}) {
+    SCOPED_TRACE(scheme);
+    const CaseConfig c = loadCaseText(kMinimalCase + "[mps]\nscheme = \"" + scheme + "\"\n", "minimal.toml");
+    const std::map<std::string, double> numbers = {
+        {"mps.re_number_density", c.reDensity},   {"mps.re_laplacian", c.reLaplacian},
+        {"mps.tension_floor", c.tensionFloorFraction}, {"mps.volume_relaxation", c.volumeRelaxation},
+        {"mps.tensile_correction", c.pressure.tensileCorrection},
+    };
+    for (const auto& [key, value] : numbers) {
+      ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
+      const std::string& cell = readme.at(key);
+      ASSERT_NE(summationValue(cell), cell) << key << ": README gives no summation value: " << cell;
+      EXPECT_DOUBLE_EQ(value, leadingNumber(summationValue(cell))) << key;
+    }
+    const std::map<std::string, std::pair<bool, std::string>> choices = {
+        {"mps.kernel", {c.kernel == KernelShape::Mps, "\"mps\""}},
+        {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},
+        {"mps.density", {c.densityModel == DensityModel::Summation, "\"summation\""}},
+        {"mps.particle_volume", {!c.compressedVolumes, "\"nominal\""}},
+        {"mps.wall_pressure", {c.wallPressure == WallPressure::Eos, "\"eos\""}},
+    };
+    for (const auto& [key, expected] : choices) {
+      ASSERT_TRUE(readme.count(key)) << key << " has no row in mpsCases/README.md";
+      EXPECT_TRUE(expected.first) << key << ": the preset's value is not " << expected.second;
+      EXPECT_EQ(summationValue(readme.at(key)), expected.second) << key << ": README says " << readme.at(key);
+    }
   }
 }
 
@@ -140,15 +162,15 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
   const std::map<std::string, std::pair<bool, std::string>> choices = {
       {"turbulence.model", {c.sps, "\"sps\""}},
       {"turbulence.wall_law", {!c.wallLaw.enabled, "false"}},
-      {"mps.density", {c.densityModel == DensityModel::Summation, "\"summation\""}},
+      {"mps.density", {c.densityModel == DensityModel::Continuity, "\"continuity\""}},
       {"mps.shifting", {!c.shifting, "\"none\""}},
       {"mps.density_diffusion_reach", {!c.diffusionInterior, "\"all\""}},
-      {"mps.particle_volume", {!c.compressedVolumes, "\"nominal\""}},
-      {"mps.wall_pressure", {c.wallPressure == WallPressure::Eos, "\"eos\""}},
+      {"mps.particle_volume", {c.compressedVolumes, "\"compressed\""}},
+      {"mps.wall_pressure", {c.wallPressure == WallPressure::Fitted, "\"fitted\""}},
       {"mps.wall_force", {!c.pressure.wallNormalOnly, "\"pairwise\""}},
-      {"mps.negative_pressure", {c.tension == Tension::Zero, "\"zero\""}},
-      {"mps.kernel", {c.kernel == KernelShape::Mps, "\"mps\""}},
-      {"mps.scheme", {c.scheme == Scheme::Default, "\"default\""}},
+      {"mps.negative_pressure", {c.tension == Tension::Keep, "\"keep\""}},
+      {"mps.kernel", {c.kernel == KernelShape::Wendland, "\"wendland\""}},
+      {"mps.scheme", {c.scheme == Scheme::Generalized, "\"generalized\""}},
       {"mps.wall_layout", {c.wallLayout == WallLayout::Geometry, "\"geometry\""}},
       {"mps.walls", {!c.integratedWalls, "\"particles\""}},
       {"mps.wall_mirror", {c.pressure.mirror == WallMirror::Kinematic, "\"kinematic\""}},
