@@ -75,12 +75,13 @@ BATTERY = [
 BATTERY_SETS = {"hydrostatic": {"time.output_interval": "0.025"}}
 
 # CPU seconds of the medium level, one thread, on this project's 2-core machine (the battery
-# of 2026-12-18 on solver 13dc90b, the default time step C 0.5 on c0 + |u|max, two runs side by
-# side; the dam break to 0.9 s), for the budget's estimates only; another level costs
-# (Δl_medium/Δl)^3 as much (2D, Δt ∝ Δl). The paper's scheme (C 0.2 on c0) takes about 2.3x.
-MEDIUM_CPU_S = {"hydrostatic": 8.0, "damBreak": 40.0, "ogee45_H100": 36.0, "ogee45_Hd": 33.0,
-                "ogee60_H100": 490.0, "ogee60_Hd": 510.0, "ogee60_H100_lean": 250.0, "curvedBed_q1115": 70.0,
-                "curvedBed_q0375": 53.0}
+# of the default scheme, generalized, of 2026-12-25, two runs side by side; the dam break to
+# 0.9 s; the lean scene scaled from its full scene), for the budget's estimates only; another
+# level costs (Δl_medium/Δl)^3 as much (2D, Δt ∝ Δl). The summation scheme takes about 0.5-0.65 of
+# these on the flowing scenes, the paper's (C 0.2 on c0) about 2.3 times the summation scheme's.
+MEDIUM_CPU_S = {"hydrostatic": 8.5, "damBreak": 64.0, "ogee45_H100": 49.0, "ogee45_Hd": 45.0,
+                "ogee60_H100": 890.0, "ogee60_Hd": 880.0, "ogee60_H100_lean": 450.0, "curvedBed_q1115": 107.0,
+                "curvedBed_q0375": 76.0}
 
 
 def estimated_cpu_s(scene, level):

@@ -397,7 +397,7 @@ def dry_run(ogee, levels, methods, sets, results, out=None):
               f"{scene.spacing_at(row['level']):7.4f} {est}  {state}", file=out)
     print(f"total estimated {total:.0f} CPU s ({total / 3600:.2f} CPU h, cached runs included; "
           "from medium-level runs of the default scheme on this project's machine, "
-          "(Δ_medium/Δ)^3 per level; the paper's scheme takes about 2.3 times as long)", file=out)
+          "(Δ_medium/Δ)^3 per level; the summation scheme takes about half as long)", file=out)
     return rows
 
 
