@@ -48,11 +48,9 @@ from .runner import Context, run_many
 from .metrics import (HYDRO_WINDOW, area_fraction, crest_bottom_row, critical_flow_depth, dambreak_metrics,
                       head_gauge, hydrostatic_metrics, ogee_gauges, upstream_depth, volume_head)
 from .run_files import load_frames, read_probes, window_mean
-from .scenes import G, LEAN_SUFFIX, LEVELS, RHO, level_order, load_scene
+from .scenes import G, LEAN_SUFFIX, LEVELS, RHO, level_order, load_scene, paper_upstream_depth
 from .spec import RunSpec
 
-# The paper's measured upstream depths over the hump (Sivakumaran et al. 1983, method §5).
-CURVED_BED_PAPER = {"curvedBed_q1115": 0.447, "curvedBed_q0375": 0.378}
 
 # The battery: scene, kind, levels it may run at (the list).
 BATTERY = [
@@ -205,7 +203,7 @@ def measure_run(scene, kind, rec, ctx, results, log=print):
     elif kind == "curved":
         frames = load_frames(out_dir, win)
         d = upstream_depth(frames, dl, bed, -1.9, -1.5)
-        paper = CURVED_BED_PAPER.get(scene.name)
+        paper = paper_upstream_depth(scene.name)
         theory = critical_flow_depth(scene.discharge, scene.bed.get("height", 0.30))
         res["upstream_depth"] = {
             "depth_m": d, "x_range_m": [-1.9, -1.5], "paper_m": paper, "theory_m": theory,

@@ -34,6 +34,13 @@ WES_EXPONENT = 0.12
 CURVED_BED_DEPTH = {"q1115": 0.447, "q0375": 0.378}
 
 
+def paper_upstream_depth(scene_name):
+    """The paper's measured upstream depth of a curved-bed scene (curvedBed_q1115, its lean or
+    fine variants), else None."""
+    m = re.search(r"_(q\d{4})", scene_name)
+    return CURVED_BED_DEPTH.get(m.group(1)) if m else None
+
+
 def level_order(levels):
     """Levels sorted coarse to fine."""
     return sorted(levels, key=lambda l: -LEVELS[l])
@@ -139,8 +146,7 @@ class Scene:
                                   f"C = {WES_C_BAND[0]:.2f}-{WES_C_BAND[1]:.2f} (USACE/USBR)")
             out.append(item)
         if self.bed.get("type") == "hump" and q:
-            m = re.search(r"_(q\d{4})", self.full_name)
-            depth = CURVED_BED_DEPTH.get(m.group(1)) if m else None
+            depth = paper_upstream_depth(self.full_name)
             yc = (q * q / G) ** (1.0 / 3.0)
             item = {"name": "upstream_depth", "what": "mean depth over x in [-1.9, -1.5] m",
                     "x_range": (-1.9, -1.5), "critical_depth": yc}

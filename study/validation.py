@@ -41,7 +41,7 @@ import sys
 from pathlib import Path
 
 from .common import ROOT, fmt
-from .scenes import load_scene, wes_coefficient
+from .scenes import load_scene, paper_upstream_depth, wes_coefficient
 
 # The pages scanned when none is named.
 DEFAULT_PAGES = ("README.md", "docs/validation/*.md", "docs/user-guide/*.md")
@@ -147,7 +147,8 @@ def status_table(results, scenes, level="medium"):
     """(markdown, newest runs.csv path or None, missing scenes) of the README's status table.
 
     One row per scene and method at `level`: C = q/H_e^1.5 at the head gauge with its error
-    against WES at that H_e (ogees) or the upstream depth (curved beds), the nappe's RMSE
+    against WES at that H_e (ogees) or the upstream depth with its error against the paper's
+    (curved beds), the nappe's RMSE
     against its reference (the comparison tool's metrics are in SI units, compare/README.md;
     shown in mm), CPU seconds and CPU seconds per simulated second."""
     rows, newest, missing = [], None, []
@@ -168,13 +169,15 @@ def status_table(results, scenes, level="medium"):
                 continue
             c = _float(r.get("hyd.discharge_coefficient"))
             depth = _float(r.get("hyd.upstream_depth_m"))
-            nappe = _float(r.get("ref.nappe.rmse"))
+            nappe = _float(r.get("ref.nappe_elevation.rmse"))
             cpu, sim = _float(r.get("cpu_s")), _float(r.get("sim_time_s"))
             if c is not None:
                 err = _wes_error(scene, c)
                 result = f"C {_g(c)}" + (f" ({err:+.1f} % vs WES)" if err is not None else "")
             else:
-                result = f"depth {_g(depth, 4)} m" if depth is not None else ""
+                paper = paper_upstream_depth(scene)
+                result = (f"depth {_g(depth, 4)} m" + (f" ({100.0 * (depth / paper - 1.0):+.1f} % vs {paper:g})" if paper else "")
+                          if depth is not None else "")
             per_s = _g(cpu / sim) if cpu is not None and sim else ""
             rows.append(f"| {scene} | {label} | {_g(_float(r.get('spacing_m')))} | {result} | "
                         f"{_g(nappe * 1000) if nappe is not None else ''} | {_g(cpu)} | {per_s} |")

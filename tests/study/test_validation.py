@@ -56,7 +56,7 @@ old rating
 Hand-written discussion.
 """
 
-RUNS = ("scene,method,level,run,spacing_m,cpu_s,sim_time_s,status,hyd.discharge_coefficient,ref.nappe.rmse\n"
+RUNS = ("scene,method,level,run,spacing_m,cpu_s,sim_time_s,status,hyd.discharge_coefficient,ref.nappe_elevation.rmse\n"
         "ogee45_H100,mps,medium,mps_medium,0.005,33.3,3.0,ok,2.04,0.0125\n"
         "ogee45_H100,vof,medium,vof_medium,0.005,39.4,3.0,ok,2.22,0.0074\n"
         "ogee45_H100,mps,coarse,mps_coarse,0.01,3.96,3.0,ok,2.03,0.0139\n")
