@@ -69,14 +69,15 @@ TEST(Driver, MissingCaseFileAndBadOptions) {
 TEST(Driver, CheckPrintsTheResolvedRun) {
   const auto r = runDriver("check '" + sourcePath("mpsCases/damBreak.toml") + "'");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* word : {"fluid 5000", "wall", "dummy", "spacing dl", "r_e", "n0", "lambda", "c0", "courant bound"})
+  for (const char* word : {"fluid 5000", "wall", "dummy", "scheme          generalized: pressure evolved", "spacing dl", "r_e",
+                           "n0", "lambda", "c0", "courant bound"})
     EXPECT_NE(r.output.find(word), std::string::npos) << word << " missing in\n" << r.output;
   // --json: the same resolved values as one object
   const auto j = runDriver("check '" + sourcePath("mpsCases/damBreak.toml") + "' --json");
   ASSERT_EQ(j.exitCode, 0) << j.output;
   EXPECT_EQ(j.output.front(), '{') << j.output;
   for (const char* key : {"\"fluid\" : 5000", "\"spacing\" : 0.02", "\"courant\" : ", "\"beta\" : ", "\"c0\" : ",
-                          "\"dt_bound\" : ", "\"re_density\" : ", "\"lambda\" : "})
+                          "\"dt_bound\" : ", "\"re_density\" : ", "\"lambda\" : ", "\"scheme\" : \"generalized\""})
     EXPECT_NE(j.output.find(key), std::string::npos) << key << " missing in\n" << j.output;
 }
 

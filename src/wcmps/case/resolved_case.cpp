@@ -12,6 +12,23 @@ namespace wcmps {
 namespace {
 constexpr Kind kKinds[] = {Kind::Fluid, Kind::Wall, Kind::Dummy, Kind::InflowBuffer, Kind::InflowFixed, Kind::Storage};
 
+// The [mps] preset's name, as the case file spells it.
+const char* schemeName(Scheme s) {
+  return s == Scheme::Generalized ? "generalized" : s == Scheme::Summation ? "summation" : "paper";
+}
+
+// What the scheme's pressure, walls and kernel resolved to, in one line.
+std::string schemeSummary(const CaseConfig& c) {
+  std::string out = schemeName(c.scheme);
+  out += c.densityModel == DensityModel::Continuity ? ": pressure evolved (continuity)" : ": pressure from n (EOS)";
+  out += c.kernel == KernelShape::Wendland ? ", Wendland weight" : ", MPS weight";
+  if (!c.integratedWalls) {
+    const auto extension = wallExtensionOf(c.wallPressure);
+    out += extension ? ", wall particles with the fluid's extrapolated pressure" : ", wall particles with their EOS pressure";
+  }
+  return out;
+}
+
 // The first step's, from the particles as laid out (the run adapts it from there).
 TimeStep firstTimeStep(const CaseConfig& c, const Particles& ps) {
   return chooseTimeStep(c.timeControl, c.spacing, c.eos.c0, FlowMaxima{ps.largestFluidSpeed(), c.viscosity, 0.0});
@@ -27,6 +44,7 @@ std::string describeResolvedCaseJson(const CaseConfig& c, const Particles& ps) {
   toml::table out{
       {"case", c.name},
       {"case_file", c.file.string()},
+      {"scheme", std::string(schemeName(c.scheme))},
       {"particles", counts},
       {"spacing", c.spacing},
       {"re_density", k.reDensity},
@@ -83,6 +101,7 @@ std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
   out << "particles       " << ps.size() << " total:";
   for (Kind kind : kKinds)
     if (kind <= Kind::Dummy || ps.count(kind) > 0) out << ' ' << kindName(kind) << ' ' << ps.count(kind);
+  out << "\nscheme          " << schemeSummary(c);
   out << "\nspacing dl      " << c.spacing << " m\n";
   out << "r_e             " << c.reDensity << " dl = " << k.reDensity << " m (number density, gradient); "
       << c.reLaplacian << " dl = " << k.reLaplacian << " m (Laplacian)\n";
