@@ -18,12 +18,14 @@
 #include "wcmps/time_step.hpp"
 #include "wcmps/wall_spec.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wcmps {
@@ -91,6 +93,22 @@ enum class Scheme { Summation, Paper, Generalized };
 // per cent of WES on the ogees where the summation scheme is 9-14 % low
 // (docs/validation/generalized-walls.md).
 inline constexpr Scheme kDefaultScheme = Scheme::Generalized;
+
+// How a case file spells a choice, in the order an error message lists them: read by the
+// loader, printed by `wcmps check`.
+template <class E, std::size_t N>
+using ChoiceNames = std::array<std::pair<const char*, E>, N>;
+inline constexpr ChoiceNames<Scheme, 3> kSchemeNames{
+    {{"generalized", Scheme::Generalized}, {"summation", Scheme::Summation}, {"paper", Scheme::Paper}}};
+inline constexpr ChoiceNames<WallMirror, 3> kWallMirrorNames{
+    {{"acceleration", WallMirror::Acceleration}, {"gravity", WallMirror::Gravity}, {"kinematic", WallMirror::Kinematic}}};
+
+template <class E, std::size_t N>
+[[nodiscard]] constexpr const char* nameOf(const ChoiceNames<E, N>& names, E value) noexcept {
+  for (const auto& [name, v] : names)
+    if (v == value) return name;
+  return "";
+}
 
 struct FluidBlock {
   Vec2 min{0.0, 0.0};

@@ -33,10 +33,10 @@ void readParticles(TableReader t, CaseConfig& c) {
 // summation scheme's; a preset (readMps) chooses others.
 const CaseConfig kDefaults{};
 
-// A key whose value is one of `names` (in the order the error message lists them);
-// absent, the name of `fallback`.
-template <class E>
-E choice(TableReader& t, std::string_view key, E fallback, std::initializer_list<std::pair<const char*, E>> names) {
+// A key whose value is one of `names` (pairs of a name and its value, in the order the
+// error message lists them); absent, the name of `fallback`.
+template <class E, class Names>
+E choiceIn(TableReader& t, std::string_view key, E fallback, const Names& names) {
   std::vector<std::string> allowed;
   std::string fallbackName;
   for (const auto& [name, value] : names) {
@@ -47,6 +47,16 @@ E choice(TableReader& t, std::string_view key, E fallback, std::initializer_list
   for (const auto& [name, value] : names)
     if (got == name) return value;
   return fallback;  // not reached: string() accepts only the allowed names
+}
+
+template <class E>
+E choice(TableReader& t, std::string_view key, E fallback, std::initializer_list<std::pair<const char*, E>> names) {
+  return choiceIn(t, key, fallback, names);
+}
+
+template <class E, std::size_t N>
+E choice(TableReader& t, std::string_view key, E fallback, const ChoiceNames<E, N>& names) {
+  return choiceIn(t, key, fallback, names);
 }
 
 void readPhysics(TableReader t, CaseConfig& c) {
@@ -75,9 +85,9 @@ void readMps(TableReader t, CaseConfig& c) {
   // The scheme is a preset: it chooses the defaults of the keys below, each of which
   // may still be set on its own.
   if (t.has("scheme") && t.string("scheme") == "default")
-    t.fail("scheme", "\"default\" is now called \"summation\" (the default scheme is \"generalized\")");
-  c.scheme = choice(t, "scheme", kDefaultScheme,
-                    {{"generalized", Scheme::Generalized}, {"summation", Scheme::Summation}, {"paper", Scheme::Paper}});
+    t.fail("scheme", std::string("\"default\" is now called \"") + nameOf(kSchemeNames, Scheme::Summation) +
+                         "\" (the default scheme is \"" + nameOf(kSchemeNames, kDefaultScheme) + "\")");
+  c.scheme = choice(t, "scheme", kDefaultScheme, kSchemeNames);
   const bool generalized = c.scheme == Scheme::Generalized;
   c.kernel = choice(t, "kernel", generalized ? KernelShape::Wendland : kDefaults.kernel,
                     {{"mps", KernelShape::Mps}, {"wendland", KernelShape::Wendland}});
@@ -93,9 +103,7 @@ void readMps(TableReader t, CaseConfig& c) {
   c.wallLayout = choice(t, "wall_layout", paper ? WallLayout::BedLine : kDefaults.wallLayout,
                         {{"geometry", WallLayout::Geometry}, {"bed_line", WallLayout::BedLine}});
   c.integratedWalls = choice(t, "walls", kDefaults.integratedWalls, {{"particles", false}, {"integrated", true}});
-  c.pressure.mirror = choice(t, "wall_mirror", kDefaults.pressure.mirror,
-                            {{"acceleration", WallMirror::Acceleration}, {"gravity", WallMirror::Gravity},
-                             {"kinematic", WallMirror::Kinematic}});
+  c.pressure.mirror = choice(t, "wall_mirror", kDefaults.pressure.mirror, kWallMirrorNames);
   c.pressure.mirrorGravityX = c.gravity.x(), c.pressure.mirrorGravityY = c.gravity.y();
   c.wallPressure = choice(t, "wall_pressure", generalized ? WallPressure::Fitted : kDefaults.wallPressure,
                           {{"eos", WallPressure::Eos}, {"extrapolated", WallPressure::Extrapolated},

@@ -12,14 +12,9 @@ namespace wcmps {
 namespace {
 constexpr Kind kKinds[] = {Kind::Fluid, Kind::Wall, Kind::Dummy, Kind::InflowBuffer, Kind::InflowFixed, Kind::Storage};
 
-// The [mps] preset's name, as the case file spells it.
-const char* schemeName(Scheme s) {
-  return s == Scheme::Generalized ? "generalized" : s == Scheme::Summation ? "summation" : "paper";
-}
-
 // What the scheme's pressure, walls and kernel resolved to, in one line.
 std::string schemeSummary(const CaseConfig& c) {
-  std::string out = schemeName(c.scheme);
+  std::string out = nameOf(kSchemeNames, c.scheme);
   out += c.densityModel == DensityModel::Continuity ? ": pressure evolved (continuity)" : ": pressure from n (EOS)";
   out += c.kernel == KernelShape::Wendland ? ", Wendland weight" : ", MPS weight";
   if (!c.integratedWalls) {
@@ -44,7 +39,7 @@ std::string describeResolvedCaseJson(const CaseConfig& c, const Particles& ps) {
   toml::table out{
       {"case", c.name},
       {"case_file", c.file.string()},
-      {"scheme", std::string(schemeName(c.scheme))},
+      {"scheme", std::string(nameOf(kSchemeNames, c.scheme))},
       {"particles", counts},
       {"spacing", c.spacing},
       {"re_density", k.reDensity},
@@ -107,12 +102,9 @@ std::string describeResolvedCase(const CaseConfig& c, const Particles& ps) {
       << c.reLaplacian << " dl = " << k.reLaplacian << " m (Laplacian)\n";
   out << "n0              " << k.density.n0 << " (r_e density), " << k.laplacian.n0 << " (r_e Laplacian)\n";
   out << "lambda          " << k.laplacian.lambda << " m^2 = " << k.laplacian.lambda / (c.spacing * c.spacing) << " dl^2\n";
-  if (c.integratedWalls) {
-    const char* mirror = c.pressure.mirror == WallMirror::Kinematic      ? "kinematic"
-                         : c.pressure.mirror == WallMirror::Acceleration ? "acceleration"
-                                                                         : "gravity";
-    out << "walls           integrated over the solid (no wall particles), " << mirror << " mirror\n";
-  }
+  if (c.integratedWalls)
+    out << "walls           integrated over the solid (no wall particles), " << nameOf(kWallMirrorNames, c.pressure.mirror)
+        << " mirror\n";
   else out << "dummy layers    " << c.dummyLayers << "\n";
   out << "beta            " << c.pressure.beta << "\n";
   out << "c0              " << c.eos.c0 << " m/s";
