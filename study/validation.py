@@ -33,7 +33,6 @@ and exits 1 if any page would change (0 otherwise), so CI or a reviewer can tell
 committed tables are those of the results at hand.
 """
 import argparse
-import csv
 import datetime as _dt
 import json
 import re
@@ -41,7 +40,8 @@ import sys
 from pathlib import Path
 
 from .common import ROOT, fmt
-from .scenes import load_scene, paper_upstream_depth, wes_coefficient
+from .report import head_discharge_error_pct, read_csv
+from .scenes import load_scene, paper_upstream_depth
 
 # The pages scanned when none is named.
 DEFAULT_PAGES = ("README.md", "docs/validation/*.md", "docs/user-guide/*.md")
@@ -130,27 +130,14 @@ def _g(x, digits=3):
 METHODS = (("mps", "WC-MPS"), ("vof", "interFoam"))
 
 
-def _wes_error(scene_name, c):
-    """C's error in % against WES at its own H_e = (q/C)^(2/3) on an ogee scene, else None."""
-    try:
-        scene = load_scene(scene_name)
-    except (FileNotFoundError, KeyError):
-        return None
-    hd = (scene.bed or {}).get("design_head")
-    if not hd or not scene.discharge or not c:
-        return None
-    he = (scene.discharge / c) ** (2.0 / 3.0)
-    return 100.0 * (c / wes_coefficient(he, hd) - 1.0)
-
-
 def status_table(results, scenes, level="medium"):
     """(markdown, newest runs.csv path or None, missing scenes) of the README's status table.
 
     One row per scene and method at `level`: C = q/H_e^1.5 at the head gauge with its error
-    against WES at that H_e (ogees) or the upstream depth with its error against the paper's
-    (curved beds), the nappe's RMSE
-    against its reference (the comparison tool's metrics are in SI units, compare/README.md;
-    shown in mm), CPU seconds and CPU seconds per simulated second."""
+    against WES at the run's H_e (ogees; report.head_discharge_error_pct) or the upstream depth
+    with its error against the paper's (curved beds), the nappe's RMSE against its reference
+    (the comparison tool's metrics are in SI units, compare/README.md; shown in mm), CPU
+    seconds and CPU seconds per simulated second."""
     rows, newest, missing = [], None, []
     for scene in scenes:
         path = Path(results) / scene / "runs.csv"
@@ -159,8 +146,11 @@ def status_table(results, scenes, level="medium"):
             continue
         if newest is None or path.stat().st_mtime > newest.stat().st_mtime:
             newest = path
-        with open(path, newline="") as f:
-            runs = [r for r in csv.DictReader(f) if r.get("level") == level]
+        runs = [r for r in read_csv(path) if r.get("level") == level]
+        try:
+            info = load_scene(scene)
+        except FileNotFoundError:
+            info = None
         for method, label in METHODS:
             r = next((r for r in runs if r.get("method") == method and r.get("status") == "ok"
                       and not r.get("run", "").endswith("_cartesian")), None)
@@ -172,7 +162,7 @@ def status_table(results, scenes, level="medium"):
             nappe = _float(r.get("ref.nappe_elevation.rmse"))
             cpu, sim = _float(r.get("cpu_s")), _float(r.get("sim_time_s"))
             if c is not None:
-                err = _wes_error(scene, c)
+                err = head_discharge_error_pct(r, info)
                 result = f"C {_g(c)}" + (f" ({err:+.1f} % vs WES)" if err is not None else "")
             else:
                 paper = paper_upstream_depth(scene)

@@ -56,10 +56,11 @@ old rating
 Hand-written discussion.
 """
 
-RUNS = ("scene,method,level,run,spacing_m,cpu_s,sim_time_s,status,hyd.discharge_coefficient,ref.nappe_elevation.rmse\n"
-        "ogee45_H100,mps,medium,mps_medium,0.005,33.3,3.0,ok,2.04,0.0125\n"
-        "ogee45_H100,vof,medium,vof_medium,0.005,39.4,3.0,ok,2.22,0.0074\n"
-        "ogee45_H100,mps,coarse,mps_coarse,0.01,3.96,3.0,ok,2.03,0.0139\n")
+RUNS = ("scene,method,level,run,spacing_m,cpu_s,sim_time_s,status,hyd.discharge_coefficient,hyd.head_m,"
+        "ref.nappe_elevation.rmse\n"
+        "ogee45_H100,mps,medium,mps_medium,0.005,33.3,3.0,ok,2.04,0.05861,0.0125\n"
+        "ogee45_H100,vof,medium,vof_medium,0.005,39.4,3.0,ok,2.22,0.05509,0.0074\n"
+        "ogee45_H100,mps,coarse,mps_coarse,0.01,3.96,3.0,ok,2.03,0.05880,0.0139\n")
 
 
 class Generator(TempDir, unittest.TestCase):
@@ -139,7 +140,7 @@ class Generator(TempDir, unittest.TestCase):
         self.page.write_text("<!-- generated: status:ogee45_H100 -->\nold\n<!-- end generated -->\n")
         self.run_it()
         text = self.page.read_text()
-        # C against WES at its own H_e = (q/C)^(2/3): q = 0.031, H_d = 0.05 (ogee45_H100.toml)
+        # C against WES at the run's own H_e = η + U²/2g: q = 0.031, H_d = 0.05 (ogee45_H100.toml)
         self.assertIn("| ogee45_H100 | WC-MPS | 0.005 | C 2.04 (-9.5 % vs WES) | 12.5 | 33.3 | 11.1 |", text)
         self.assertIn("| ogee45_H100 | interFoam | 0.005 | C 2.22 (-0.9 % vs WES) | 7.4 | 39.4 | 13.1 |", text)
         self.assertNotIn("3.96", text)              # the coarse run is not the case's spacing
