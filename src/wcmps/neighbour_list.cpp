@@ -19,6 +19,8 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
   first_.resize(count);
   size_.resize(count);
   nearSize_.resize(count);
+  nearBelow_.resize(count);
+  farBelow_.resize(count);
   near2_ = nearRadius * nearRadius;
   const double near2 = (nearRadius + nearSkin) * (nearRadius + nearSkin);
   const double far2 = std::max(near2, (farRadius + farSkin) * (farRadius + farSkin));
@@ -27,7 +29,9 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   chunks_.resize(threads);
   used_.assign(chunks_.size(), 0);
-#pragma omp parallel
+  std::size_t bandwidth = 0;
+  bool complete = true;
+#pragma omp parallel reduction(max : bandwidth) reduction(&& : complete)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
@@ -42,6 +46,10 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t before = used;
       nearSize_[i] = 0;
+      nearBelow_[i] = 0;
+      farBelow_[i] = 0;
+      // A particle in the grid without a list of its own may be in others' (a dummy).
+      complete = complete && runsSweeps(ps.kind[i], withDummies);
       if (runsSweeps(ps.kind[i], withDummies)) {
         NeighbourGrid::IndexRange rows[3];
         const int nrows = grid.blockRows(xs[i], ys[i], rows);
@@ -70,6 +78,15 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
           }
         const auto nearCount = static_cast<std::size_t>(out - (buffer.data() + before));
         nearSize_[i] = static_cast<std::uint32_t>(nearCount);
+        // Each part is in increasing index order (the rows of cells in turn).
+        const std::uint32_t* nearPart = buffer.data() + before;
+        const std::uint32_t* farFirst = farPart.data();
+        const auto nearBelow = static_cast<std::size_t>(std::lower_bound(nearPart, static_cast<const std::uint32_t*>(out), self) - nearPart);
+        const auto farBelow = static_cast<std::size_t>(std::lower_bound(farFirst, static_cast<const std::uint32_t*>(farOut), self) - farFirst);
+        nearBelow_[i] = static_cast<std::uint32_t>(nearBelow);
+        farBelow_[i] = static_cast<std::uint32_t>(farBelow);
+        if (nearCount > nearBelow) bandwidth = std::max<std::size_t>(bandwidth, nearPart[nearCount - 1] - self);
+        if (static_cast<std::size_t>(farOut - farFirst) > farBelow) bandwidth = std::max<std::size_t>(bandwidth, farOut[-1] - self);
         out = std::copy(farPart.data(), farOut, out);
         used = static_cast<std::size_t>(out - buffer.data());
       }
@@ -83,6 +100,8 @@ void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double
       next += size_[i];
     }
   }
+  bandwidth_ = bandwidth;
+  complete_ = complete;
 }
 
 std::size_t NeighbourList::entries() const noexcept {
@@ -93,7 +112,8 @@ std::size_t NeighbourList::entries() const noexcept {
 
 std::size_t NeighbourList::bytes() const noexcept {
   std::size_t total = first_.capacity() * sizeof(const std::uint32_t*) +
-                      (size_.capacity() + nearSize_.capacity()) * sizeof(std::uint32_t);
+                      (size_.capacity() + nearSize_.capacity() + nearBelow_.capacity() + farBelow_.capacity()) *
+                          sizeof(std::uint32_t);
   for (const auto& c : chunks_) total += c.size() * sizeof(std::uint32_t);
   return total;
 }

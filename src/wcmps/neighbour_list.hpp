@@ -8,7 +8,10 @@
 // Each list holds first the j within the near radius (r_e of the number density plus the
 // skin), then those out to the far radius (the Laplacian's r_e plus the skin), each part in
 // increasing index order: a sweep over the shorter radius reads only the first part
-// (forEachWithin picks it). With equal radii the far part is empty.
+// (forEachWithin picks it). With equal radii the far part is empty. The lists are
+// symmetric (j in i's list exactly when i is in j's, for two particles that both have one),
+// so a sweep whose pair terms are symmetric can visit each pair once, from its lower index
+// (pair_sweep.hpp): each part records where its j above i begin.
 //
 // Only particles that run a sweep get a list: fluid, wall, fixed-inlet and buffer
 // particles (the last three need n and p), and dummy particles when they carry a pressure
@@ -47,6 +50,24 @@ class NeighbourList {
 
   [[nodiscard]] Range of(std::size_t i) const noexcept { return {first_[i], first_[i] + size_[i]}; }
   [[nodiscard]] Range nearOf(std::size_t i) const noexcept { return {first_[i], first_[i] + nearSize_[i]}; }
+  // The j > i of each part (of the near part alone where radius2 is within the near radius),
+  // and the j < i: a pair sweep's halves.
+  [[nodiscard]] Range nearAbove(std::size_t i) const noexcept { return {first_[i] + nearBelow_[i], first_[i] + nearSize_[i]}; }
+  [[nodiscard]] Range farAbove(std::size_t i) const noexcept {
+    return {first_[i] + nearSize_[i] + farBelow_[i], first_[i] + size_[i]};
+  }
+  [[nodiscard]] Range nearBelow(std::size_t i) const noexcept { return {first_[i], first_[i] + nearBelow_[i]}; }
+  [[nodiscard]] Range farBelow(std::size_t i) const noexcept {
+    return {first_[i] + nearSize_[i], first_[i] + nearSize_[i] + farBelow_[i]};
+  }
+  [[nodiscard]] std::size_t sizeOf(std::size_t i) const noexcept { return size_[i]; }
+  [[nodiscard]] bool withinNear(double radius2) const noexcept { return radius2 <= near2_; }
+  // The largest j - i of any list: a pair sweep's blocks of consecutive i at least this
+  // long, every other one at a time, never write the same j from two threads.
+  [[nodiscard]] std::size_t bandwidth() const noexcept { return bandwidth_; }
+  // Whether every particle in some list has a list of its own (dummies without a pressure
+  // have none: a pair sweep then also visits those below i).
+  [[nodiscard]] bool complete() const noexcept { return complete_; }
   // Calls f(j, dx, dy, r2) for every j of i's list closer than sqrt(radius2) at the
   // particles' current positions, (dx, dy) = x_j - x_i: the grid's forEachNeighbour
   // over the list (its near part where radius2 is within the near radius).
@@ -68,6 +89,9 @@ class NeighbourList {
   std::vector<std::vector<std::uint32_t>> chunks_;  // one per thread, contiguous blocks of i
   std::vector<const std::uint32_t*> first_;
   std::vector<std::uint32_t> size_, nearSize_;  // of list i's size_[i], the first nearSize_[i] are the near part
+  std::vector<std::uint32_t> nearBelow_, farBelow_;  // the j < i at the start of each part
+  std::size_t bandwidth_ = 0;
+  bool complete_ = true;
   std::vector<std::size_t> used_;               // entries filled in each chunk
   double near2_ = 0.0;  // nearRadius^2: a sweep within it reads the near part
 };

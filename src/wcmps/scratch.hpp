@@ -4,9 +4,31 @@
 #include "wcmps/solid_share.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace wcmps {
+
+// The per-particle sums of a sweep that visits each pair once (pair_sweep.hpp): each such
+// sweep zeroes what it uses and reads its sums back before the next one starts. A particle's
+// four sums lie together (one cache line holds two particles'): a pair adds to all of j's at once.
+struct PairSum {
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+};
+struct PairSums {
+  std::vector<PairSum> sum;
+  // word-sized: a byte store may alias anything, and would keep a sweep's sums out of registers
+  std::vector<std::uint32_t> flag;
+  std::vector<std::uint32_t> index;
+  // sum and flag: n entries of 0.
+  void clear(std::size_t n) {
+    sum.assign(n, PairSum{});
+    flag.assign(n, 0);
+  }
+  [[nodiscard]] std::size_t bytes() const noexcept {
+    return sum.capacity() * sizeof(PairSum) + (flag.capacity() + index.capacity()) * sizeof(std::uint32_t);
+  }
+};
 
 // Per-step scratch arrays, sized once, reused every step.
 struct Scratch {
@@ -19,10 +41,11 @@ struct Scratch {
   std::vector<double> pAdded;          // density = "continuity": the correction's share of p
   std::vector<double> volume;          // particle_volume = "compressed": V / V0 at the particle's pressure
   std::vector<SolidShare> solid;       // walls = "integrated": each fluid particle's share of the walls, where it is now
+  PairSums pairs;                      // the pair sweeps' sums
   [[nodiscard]] std::size_t bytes() const noexcept {
     std::size_t total = 0;
     for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded, &volume}) total += a->capacity() * sizeof(double);
-    return total + solid.capacity() * sizeof(SolidShare);
+    return total + solid.capacity() * sizeof(SolidShare) + pairs.bytes();
   }
   void resize(std::size_t n) {
     // shift*: by shiftParticles, pOld, pAdded, volume: by assignment, when used

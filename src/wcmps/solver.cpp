@@ -206,7 +206,7 @@ void Solver::numberDensityAndPressure(double dt) {
     // (at t = 0, dt = 0: the initial pressure stands).
     for (std::size_t i = 0; i < particles_.size(); ++i)
       if (particles_.kind[i] == Kind::InflowBuffer) particles_.p[i] = scratch_.pOld[i];
-    evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld, solidShares());
+    evolvePressure(particles_, neighbours_, constants_, settings, dt, scratch_.pOld, scratch_, solidShares());
   }
   if (config_.tension == Tension::Interior) clipTensionNearSurface(particles_, neighbours_, constants_);
   if (const auto extension = wallExtensionOf(config_.wallPressure))

@@ -2,6 +2,7 @@
 
 #include "wcmps/kernel.hpp"
 #include "wcmps/operators.hpp"
+#include "wcmps/pair_sweep.hpp"
 #include "wcmps/sweep_options.hpp"
 
 namespace wcmps {
@@ -19,7 +20,7 @@ double divergenceWeight(Slope, double r2, double inverseRe) noexcept {
 }  // namespace
 
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
-                    const PressureEvolutionSettings& s, double dt, const std::vector<double>& pOld,
+                    const PressureEvolutionSettings& s, double dt, const std::vector<double>& pOld, Scratch& scratch,
                     const std::vector<SolidShare>* solid) {
   const auto count = static_cast<long>(list.count());
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
@@ -36,38 +37,76 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   const double volumePressure = bulkModulus * divergenceScale;
   // The relaxation time in units of the diffusion's time over the kernel, r_e^2 / nu_p.
   const double inverseRelaxation = relax && diffusivity > 0.0 ? diffusivity / (s.volumeRelaxation * re * re) : 0.0;
+  // Each pair once (pair_sweep.hpp): the divergence's pair term is the same seen from j
+  // (u_ij.r_ij), the diffusion's is the opposite; each goes to the side that is fluid.
+  PairSums& sums = scratch.pairs;
+  sums.clear(static_cast<std::size_t>(count));
+  std::vector<PairSum>& rates = sums.sum;  // a: the divergence's sum, b: the diffusion's
+  std::vector<std::uint32_t>& nearSurfaces = sums.flag;
+  const bool interior = s.diffusionInterior;
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
     using Weight = decltype(kernel);
+    forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2, rho0 = rho0, gx = gx, gy = gy](std::size_t i) {
+      const Kind* kind = ps.kind.data();
+      const std::uint8_t* surface = ps.surface.data();
+      const double* u = ps.u.data();
+      const double* v = ps.v.data();
+      const double* po = pOld.data();
+      PairSum* rate = rates.data();
+      std::uint32_t* near = nearSurfaces.data();
+      const Kind ki = kind[i];
+      if (ki == Kind::Storage) return;
+      const bool fluidI = ki == Kind::Fluid, solidI = ki == Kind::Wall || ki == Kind::Dummy;
+      const bool surfaceI = surface[i] != 0;
+      // diffusionInterior: no diffusion in a pair with a free-surface particle (pressure_evolution.hpp).
+      const bool diffusesI = !(interior && surfaceI);
+      const double ui = u[i], vi = v[i], pi = po[i];
+      const double weightI = weighted ? k.weightOf(ki) : 1.0;
+      double divergence = 0.0, laplacian = 0.0;
+      bool nearSurface = false;
+      forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+        const Kind kj = kind[j];
+        if (kj == Kind::Storage) return;
+        const bool fluidJ = kj == Kind::Fluid;
+        if (!fluidI && !fluidJ) return;
+        const double w = Weight::inside(r2, inverseRe);
+        const double e = divergenceWeight<Weight>(slope, r2, inverseRe);
+        const bool solidJ = kj == Kind::Wall || kj == Kind::Dummy;
+        const bool surfaceJ = surface[j] != 0;
+        const double uj = u[j], vj = v[j];
+        // the diffusion's pair term, p_j - p_i less its hydrostatic part, in a pair of fluid
+        // particles that diffuses
+        const bool diffuses = fluidI && fluidJ && diffusesI && !(interior && surfaceJ);
+        const double difference = diffuses ? po[j] - pi - rho0 * (gx * dx + gy * dy) : 0.0;
+        if (fluidI) {
+          const double weight = weighted ? k.weightOf(kj) : 1.0;
+          const double du = solidJ ? -ui : uj - ui, dv = solidJ ? -vi : vj - vi;
+          divergence += (du * dx + dv * dy) * (e * weight);
+          laplacian += difference * (w * weight);
+          nearSurface = nearSurface || (fluidJ && surfaceJ);
+        }
+        if (fluidJ) {
+          const double du = solidI ? -uj : ui - uj, dv = solidI ? -vj : vi - vj;
+          PairSum& rj = rate[j];
+          rj.a -= (du * dx + dv * dy) * (e * weightI);
+          rj.b -= difference * (w * weightI);
+          near[j] |= static_cast<std::uint32_t>(fluidI && surfaceI);
+        }
+      });
+      if (!fluidI) return;
+      rate[i].a += divergence;
+      rate[i].b += laplacian;
+      if (nearSurface || surfaceI) near[i] = 1;
+    });
 #pragma omp parallel for schedule(static)
     for (long il = 0; il < count; ++il) {
       const auto i = static_cast<std::size_t>(il);
       if (!ps.isFluid(i)) continue;
       const double ui = ps.u[i], vi = ps.v[i], pi = pOld[i];
-      double divergence = 0.0, laplacian = 0.0;
-      bool nearSurface = ps.surface[i] != 0;
-      // diffusionInterior: no diffusion in a pair with a free-surface particle (pressure_evolution.hpp).
-      const bool diffuses = !(s.diffusionInterior && ps.surface[i] != 0);
-      // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, rho0 = rho0, gx = gx, gy = gy, diffuses = diffuses](std::size_t j, double dx, double dy, double r2) {
-        const Kind kj = ps.kind[j];
-        if (kj == Kind::Storage) return;
-        double w = Weight::inside(r2, inverseRe);
-        double e = divergenceWeight<Weight>(slope, r2, inverseRe);
-        const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
-        if constexpr (weighted) {
-          w *= k.weightOf(kj);
-          e *= k.weightOf(kj);
-        }
-        const double du = solid ? -ui : ps.u[j] - ui, dv = solid ? -vi : ps.v[j] - vi;
-        divergence += (du * dx + dv * dy) * e;
-        if (kj == Kind::Fluid) {
-          const bool surfaceNeighbour = ps.surface[j] != 0;
-          if (diffuses && !(s.diffusionInterior && surfaceNeighbour)) laplacian += (pOld[j] - pi - rho0 * (gx * dx + gy * dy)) * w;
-          nearSurface = nearSurface || surfaceNeighbour;
-        }
-      });
+      double divergence = rates[i].a;
+      const bool nearSurface = nearSurfaces[i] != 0;
       if (solid) divergence -= ui * (*solid)[i].sx + vi * (*solid)[i].sy;
-      double rate = -bulkModulus * divergenceScale * divergence + diffusivity * laplacianScale * laplacian;
+      double rate = -bulkModulus * divergenceScale * divergence + diffusivity * laplacianScale * rates[i].b;
       if (relax && !nearSurface) rate += (volumePressure * (ps.n[i] - n0) - pi) * inverseRelaxation;
       // Spray (settings.sprayFraction, pressure_evolution.hpp): the atmosphere's pressure.
       ps.p[i] = ps.n[i] < sprayDensity ? 0.0 : s.eos.limitTension(pi + dt * rate);
@@ -80,37 +119,45 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
                              const std::vector<SolidShare>* solid) {
   const std::vector<double>& ax = scratch.px;
   const std::vector<double>& ay = scratch.py;
-  const auto count = static_cast<long>(list.count());
   const double re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double divergenceScale = kDimensions / (s.slopeDivergence ? k.density.slope : k.density.n0);
   const double factor = -s.eos.rho0 * s.eos.c0 * s.eos.c0 * dt * dt * divergenceScale;
-  // The new pressures go to a copy: a sweep reads its neighbours' old values.
+  // The new pressures go to a copy: a sweep reads its neighbours' old values. Each pair
+  // once (pair_sweep.hpp), its term the same seen from either side.
   std::vector<double>& added = scratch.pAdded;
   added.assign(ps.size(), 0.0);
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
     using Weight = decltype(kernel);
-#pragma omp parallel for schedule(static)
-    for (long il = 0; il < count; ++il) {
-      const auto i = static_cast<std::size_t>(il);
-      if (!ps.isFluid(i)) continue;
-      const double axi = ax[i], ayi = ay[i];
+    forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2](std::size_t i) {
+      const Kind ki = ps.kind[i];
+      if (ki == Kind::Storage) return;
+      const bool fluidI = ki == Kind::Fluid;
+      const double axi = fluidI ? ax[i] : 0.0, ayi = fluidI ? ay[i] : 0.0;
       double divergence = 0.0;
-      // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
+      forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
         const Kind kj = ps.kind[j];
         if (kj == Kind::Storage) return;
-        double e = divergenceWeight<Weight>(slope, r2, inverseRe);
-        if constexpr (weighted) e *= k.weightOf(kj);
-        const bool moved = kj == Kind::Fluid;
-        const double du = moved ? ax[j] - axi : -axi, dv = moved ? ay[j] - ayi : -ayi;
-        divergence += (du * dx + dv * dy) * e;
+        const bool fluidJ = kj == Kind::Fluid;
+        if (!fluidI && !fluidJ) return;
+        const double e = divergenceWeight<Weight>(slope, r2, inverseRe);
+        // du of a particle the correction does not move is 0.
+        const double axj = fluidJ ? ax[j] : 0.0, ayj = fluidJ ? ay[j] : 0.0;
+        const double du = axj - axi, dv = ayj - ayi;
+        if (fluidI) divergence += (du * dx + dv * dy) * (weighted ? e * k.weightOf(kj) : e);
+        if (fluidJ) added[j] += (du * dx + dv * dy) * (weighted ? e * k.weightOf(ki) : e);
       });
-      if (solid) divergence -= axi * (*solid)[i].sx + ayi * (*solid)[i].sy;
-      added[i] = factor * divergence;
-    }
+      if (fluidI) added[i] += divergence;
+    });
   }, s.slopeDivergence, k.solidWeight != 1.0); });
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.isFluid(i)) ps.p[i] = s.eos.limitTension(ps.p[i] + added[i]);
+  const auto all = static_cast<long>(ps.size());
+#pragma omp parallel for schedule(static)
+  for (long il = 0; il < all; ++il) {
+    const auto i = static_cast<std::size_t>(il);
+    if (!ps.isFluid(i)) continue;
+    double divergence = added[i];
+    if (solid) divergence -= ax[i] * (*solid)[i].sx + ay[i] * (*solid)[i].sy;
+    ps.p[i] = s.eos.limitTension(ps.p[i] + factor * divergence);
+  }
 }
 
 }  // namespace wcmps

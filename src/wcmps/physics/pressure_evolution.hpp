@@ -72,7 +72,7 @@ struct PressureEvolutionSettings {
 // at rest, -u_i . sum_solid e r.
 void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
                     const PressureEvolutionSettings& settings, double dt, const std::vector<double>& pOld,
-                    const std::vector<SolidShare>* solid = nullptr);
+                    Scratch& scratch, const std::vector<SolidShare>* solid = nullptr);
 
 // The pressure's share of the correction's motion: evolvePressure advances p with the
 // predicted velocities u*, but the particles move with u^{t+1} = u* + du (eq. (17)), so

@@ -2,6 +2,7 @@
 
 #include "wcmps/kernel.hpp"
 #include "wcmps/operators.hpp"
+#include "wcmps/pair_sweep.hpp"
 #include "wcmps/physics/free_surface.hpp"
 #include "wcmps/sweep_options.hpp"
 
@@ -50,37 +51,74 @@ double numberDensityAndPressure(Particles& ps, const NeighbourList& list, const 
   const auto count = static_cast<long>(list.count());
   const double asymmetry2 = asymmetry * asymmetry * k.spacing * k.spacing;
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
+  // The particles that carry n: every kind with a list but the dummies.
+  auto carriesN = [](Kind kind) { return kind == Kind::Fluid || kind == Kind::Wall || kind == Kind::InflowFixed || kind == Kind::InflowBuffer; };
+  std::vector<double> mx, my;  // sum W r_ij (surface_asymmetry)
+  if (asymmetry > 0.0) {
+    mx.assign(static_cast<std::size_t>(count), 0.0);
+    my.assign(static_cast<std::size_t>(count), 0.0);
+  }
   double maxError = 0.0;
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto weighted, auto asymmetric) {
     using Weight = decltype(kernel);
+#pragma omp parallel for schedule(static)
+    for (long il = 0; il < count; ++il)
+      if (carriesN(ps.kind[static_cast<std::size_t>(il)])) ps.n[static_cast<std::size_t>(il)] = 0.0;
+    // Each pair once (pair_sweep.hpp): W_ij to both, r_ij to i and -r_ij to j.
+    forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2](std::size_t i) {
+      const Kind ki = ps.kind[i];
+      const bool own = carriesN(ki);
+      double n = 0.0, sx = 0.0, sy = 0.0;
+      forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+        const double w = Weight::inside(r2, inverseRe);
+        const Kind kj = ps.kind[j];
+        double wi = w, wj = w;  // i's share of the pair and j's
+        if constexpr (weighted) {
+          wi *= k.weightOf(kj);
+          wj *= k.weightOf(ki);
+        }
+        n += wi;
+        if constexpr (asymmetric) {
+          sx += wi * dx;
+          sy += wi * dy;
+        }
+        if (carriesN(kj)) {
+          ps.n[j] += wj;
+          if constexpr (asymmetric) {
+            mx[j] -= wj * dx;
+            my[j] -= wj * dy;
+          }
+        }
+      });
+      if (!own) return;
+      ps.n[i] += n;
+      if constexpr (asymmetric) {
+        mx[i] += sx;
+        my[i] += sy;
+      }
+    });
     double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
     for (long il = 0; il < count; ++il) {
       const auto i = static_cast<std::size_t>(il);
       const Kind ki = ps.kind[i];
-      if (ki != Kind::Fluid && ki != Kind::Wall && ki != Kind::InflowFixed && ki != Kind::InflowBuffer) continue;
-      double n = 0.0, mx = 0.0, my = 0.0;
-      // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
-        double w = Weight::inside(r2, inverseRe);
-        if constexpr (weighted) w *= k.weightOf(ps.kind[j]);
-        n += w;
-        if constexpr (asymmetric) {
-          mx += w * dx;
-          my += w * dy;
-        }
-      });
+      if (!carriesN(ki)) continue;
+      double n = ps.n[i], sx = 0.0, sy = 0.0;
+      if constexpr (asymmetric) {
+        sx = mx[i];
+        sy = my[i];
+      }
       if (solid && ki != Kind::Wall) {
         const SolidShare& w = (*solid)[i];
         n += w.n;
         if constexpr (asymmetric) {
-          mx += w.mx;
-          my += w.my;
+          sx += w.mx;
+          sy += w.my;
         }
       }
       ps.n[i] = n;
       bool surface = isFreeSurface(n, n0, beta);
-      if constexpr (asymmetric) surface = surface && mx * mx + my * my > asymmetry2 * n * n;
+      if constexpr (asymmetric) surface = surface && sx * sx + sy * sy > asymmetry2 * n * n;
       ps.surface[i] = surface ? 1 : 0;
       const double p = surface ? 0.0 : eos.pressure(n, n0);
       // Buffer particles keep their prescribed hydrostatic pressure unless they are
@@ -113,72 +151,138 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
     }
   }
   const double scale = -kDimensions / ((conservativeForm ? k.density.slope : k.density.n0) * rho0);
+  // a, b: sum (p_j - pRef_i) e_ij r_ij (and the artificial pressure's); c, d, and px for
+  // the third: sum e r_ij r_ij^T (the corrective matrix's inverse); py: p^ (form = "min").
+  PairSums& sums = scratch.pairs;
+  sums.clear(static_cast<std::size_t>(count));
+  std::vector<PairSum>& gradients = sums.sum;
+  std::vector<double>& myys = scratch.px;
+  std::vector<double>& pMins = scratch.py;
+  if (s.corrected) std::fill(myys.begin(), myys.begin() + count, 0.0);
 
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile, auto compressed) {
     using Weight = decltype(kernel);
     const double inverseWeightAtSpacing = 1.0 / Weight::inside(k.spacing * k.spacing, inverseRe);
+    // Whether j's pressure counts in i's gradient: every particle in the lists but, unless
+    // they carry a pressure, dummies.
+    constexpr bool dummiesCount = decltype(solidPressure)::value;
+    auto counts = [](Kind kind) { return dummiesCount || kind != Kind::Dummy; };
+    if (form == PressureGradientForm::Minimum) {
 #pragma omp parallel for schedule(static)
-    for (long il = 0; il < count; ++il) {
-      const auto i = static_cast<std::size_t>(il);
-      if (!ps.isFluid(i)) continue;
+      for (long il = 0; il < count; ++il) pMins[static_cast<std::size_t>(il)] = ps.p[static_cast<std::size_t>(il)];
+      forEachInPairOrder(list, [&, re2 = re2](std::size_t i) {
+        const Kind ki = ps.kind[i];
+        const bool fluidI = ki == Kind::Fluid;
+        double pMin = pMins[i];
+        forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double, double, double) {
+          const Kind kj = ps.kind[j];
+          if (fluidI && counts(kj)) pMin = std::min(pMin, ps.p[j]);
+          if (kj == Kind::Fluid && counts(ki)) pMins[j] = std::min(pMins[j], ps.p[i]);
+        });
+        pMins[i] = pMin;
+      });
+    }
+    // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
+    auto pRefOf = [&](std::size_t i) {
+      return form == PressureGradientForm::Minimum ? pMins[i] : form == PressureGradientForm::Difference ? ps.p[i] : -ps.p[i];
+    };
+    // Each pair once (pair_sweep.hpp): the pair's weight is the same from both sides but
+    // for the other one's kind and volume, r_ji = -r_ij.
+    forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2, inverseWeightAtSpacing = inverseWeightAtSpacing,
+                              epsilon = epsilon, volumes = volume.data()](std::size_t i) {
+      const Kind ki = ps.kind[i];
+      if (ki == Kind::Storage || !counts(ki)) return;  // fluid particles always count
+      const bool fluidI = ki == Kind::Fluid, solidI = ki == Kind::Wall || ki == Kind::Dummy;
       const double pi = ps.p[i];
+      const double pRefI = fluidI ? pRefOf(i) : 0.0;
       const double ri = std::max(-pi, 0.0);  // R_i / epsilon of the artificial pressure (tensile)
-      double pMin = pi;
-      double s1x = 0.0, s1y = 0.0, s0x = 0.0, s0y = 0.0;
-      double t1x = 0.0, t1y = 0.0, t0x = 0.0, t0y = 0.0;  // the artificial pressure's sums (tensile)
-      double mxx = 0.0, mxy = 0.0, myy = 0.0;  // sum e r_ij r_ij^T (the corrective matrix's inverse)
-      // init-captures for clang (sweep_options.hpp)
-      list.forEachWithin(ps, i, re2, [&, &k = k, inverseRe = inverseRe, inverseWeightAtSpacing = inverseWeightAtSpacing, volumes = volume.data()](std::size_t j, double dx, double dy, double r2) {
-        if constexpr (!solidPressure) {
-          if (ps.kind[j] == Kind::Dummy) return;
-        }
+      double gx = 0.0, gy = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0;
+      forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+        const Kind kj = ps.kind[j];
+        const bool fluidJ = kj == Kind::Fluid;
+        const bool toI = fluidI && counts(kj), toJ = fluidJ && counts(ki);
+        if (!toI && !toJ) return;
         double e;
         if constexpr (conservative) {
           e = Weight::slopeOverDistance(r2, inverseRe);
         } else {
           e = Weight::inside(r2, inverseRe) / r2;
         }
-        if constexpr (weighted) e *= k.weightOf(ps.kind[j]);
-        if constexpr (compressed) e *= volumes[j];
-        if constexpr (normalOnly) {
-          if (ps.kind[j] == Kind::Wall || ps.kind[j] == Kind::Dummy) {
-            // Only the part of r_ij along the wall's normal: a smooth wall exerts no
-            // tangential pressure force (pressure_term.hpp).
-            const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;
-            dx = along * nx;
-            dy = along * ny;
+        const double pj = ps.p[j];
+        // The artificial pressure, (R_i + R_j) f_ij^4, R = epsilon max(-p, 0), f = W(r_ij) / W(dl)
+        // (Monaghan's (2000) exponent): repulsive, and felt only by a pair closer than about
+        // dl (f^4 falls off fast beyond it). A pair with neither under tension has none.
+        double artificial = 0.0;
+        if constexpr (tensile) {
+          const double rj = std::max(-pj, 0.0);
+          if (ri > 0.0 || rj > 0.0) {
+            const double f = Weight::inside(r2, inverseRe) * inverseWeightAtSpacing, f2 = f * f;
+            artificial = epsilon * (ri + rj) * f2 * f2;
           }
         }
-        const double pj = ps.p[j];
-        s1x += pj * dx * e;
-        s1y += pj * dy * e;
-        s0x += dx * e;
-        s0y += dy * e;
-        if constexpr (correct) {
-          mxx += e * dx * dx;
-          mxy += e * dx * dy;
-          myy += e * dy * dy;
+        if (toI) {
+          double ei = e;
+          if constexpr (weighted) ei *= k.weightOf(kj);
+          if constexpr (compressed) ei *= volumes[j];
+          double rx = dx, ry = dy;
+          if constexpr (normalOnly) {
+            if (kj == Kind::Wall || kj == Kind::Dummy) {
+              // Only the part of r_ij along the wall's normal: a smooth wall exerts no
+              // tangential pressure force (pressure_term.hpp).
+              const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;
+              rx = along * nx;
+              ry = along * ny;
+            }
+          }
+          const double force = (pj - pRefI + artificial) * ei;
+          gx += force * rx;
+          gy += force * ry;
+          if constexpr (correct) {
+            mxx += ei * rx * rx;
+            mxy += ei * rx * ry;
+            myy += ei * ry * ry;
+          }
         }
-        pMin = std::min(pMin, pj);
-        if constexpr (tensile) {
-          // A pair with neither particle under tension adds nothing the sums are read for
-          // (t0 counts only times R_i): skipped, which saves its weight.
-          if (ri > 0.0 || pj < 0.0) {
-            // f^4, f = W(r_ij) / W(dl): Monaghan's (2000) exponent.
-            const double f = Weight::inside(r2, inverseRe) * inverseWeightAtSpacing, f2 = f * f, f4e = f2 * f2 * e;
-            const double rj = std::max(-pj, 0.0);
-            t1x += rj * dx * f4e;
-            t1y += rj * dy * f4e;
-            t0x += dx * f4e;
-            t0y += dy * f4e;
+        if (toJ) {
+          double ej = e;
+          if constexpr (weighted) ej *= k.weightOf(ki);
+          if constexpr (compressed) ej *= volumes[i];
+          double rx = -dx, ry = -dy;
+          if constexpr (normalOnly) {
+            if (solidI) {
+              const double nx = ps.nx[i], ny = ps.ny[i], along = rx * nx + ry * ny;
+              rx = along * nx;
+              ry = along * ny;
+            }
+          }
+          const double force = (pi - pRefOf(j) + artificial) * ej;
+          PairSum& gj = gradients[j];
+          gj.a += force * rx;
+          gj.b += force * ry;
+          if constexpr (correct) {
+            gj.c += ej * rx * rx;
+            gj.d += ej * rx * ry;
+            myys[j] += ej * ry * ry;
           }
         }
       });
-      // sum (p_j - pRef) e_ij: pRef = p^ (min), p_i (difference) or -p_i (symmetric).
-      const double pRef = form == PressureGradientForm::Minimum      ? pMin
-                          : form == PressureGradientForm::Difference ? pi
-                                                                     : -pi;
-      double gx = s1x - pRef * s0x, gy = s1y - pRef * s0y;
+      if (!fluidI) return;
+      PairSum& gi = gradients[i];
+      gi.a += gx;
+      gi.b += gy;
+      if constexpr (correct) {
+        gi.c += mxx;
+        gi.d += mxy;
+        myys[i] += myy;
+      }
+    });
+#pragma omp parallel for schedule(static)
+    for (long il = 0; il < count; ++il) {
+      const auto i = static_cast<std::size_t>(il);
+      if (!ps.isFluid(i)) continue;
+      const double pi = ps.p[i], pRef = pRefOf(i);
+      const PairSum& sum = gradients[i];
+      double gx = sum.a, gy = sum.b, mxx = sum.c, mxy = sum.d, myy = correct ? myys[i] : 0.0;
       if (solid) {
         // The solid at the mirror pressure p_i - rho0 a_m,i . r, at the particle's own volume.
         const SolidShare& w = (*solid)[i];
@@ -191,12 +295,6 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
           mxy += vi * w.mxy;
           myy += vi * w.myy;
         }
-      }
-      if constexpr (tensile) {
-        // (R_i + R_j) f_ij^4, R = epsilon max(-p, 0): repulsive, and felt only by a pair
-        // closer than about dl (f^4 falls off fast beyond it).
-        gx += epsilon * (t1x + ri * t0x);
-        gy += epsilon * (t1y + ri * t0y);
       }
       // compressed: the particle's own volume over V0 (its mass is fixed: 1 / rho_i over 1 / rho0).
       const double own = compressed ? volume[i] : 1.0;

@@ -2,6 +2,7 @@
 
 #include "wcmps/kernel.hpp"
 #include "wcmps/operators.hpp"
+#include "wcmps/pair_sweep.hpp"
 #include "wcmps/physics/sps.hpp"
 #include "wcmps/sweep_options.hpp"
 
@@ -15,27 +16,58 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
   const auto count = static_cast<long>(list.count());
   double nuMax = s.molecular;
   const double scale = kDimensions / k.density.n0, inverseRe = 1.0 / k.reDensity, re2 = k.reDensity * k.reDensity;
+  // The velocity gradient's pair term (u_j - u_i) r_ij^T is the same seen from j: each pair
+  // once (pair_sweep.hpp), to each side that is fluid.
+  PairSums& sums = scratch.pairs;
+  if (s.sps) sums.clear(static_cast<std::size_t>(count));
+  std::vector<PairSum>& gradients = sums.sum;  // a, b, c, d: du/dx, du/dy, dv/dx, dv/dy
   withKernel(k.shape, [&](auto kernel) { withOption(k.solidWeight != 1.0, [&](auto weighted) {
     using Weight = decltype(kernel);
+    if (s.sps)
+      forEachInPairOrder(list, [&, inverseRe = inverseRe, re2 = re2](std::size_t i) {
+        const Kind ki = ps.kind[i];
+        const bool fluidI = ki == Kind::Fluid;
+        const double ui = ps.u[i], vi = ps.v[i];
+        VelocityGradient g;
+        forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
+          const Kind kj = ps.kind[j];
+          const bool fluidJ = kj == Kind::Fluid;
+          if (!fluidI && !fluidJ) return;
+          const double f = Weight::inside(r2, inverseRe) / r2;
+          const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
+          if (fluidI) {
+            const double fi = weighted ? f * k.weightOf(kj) : f;
+            g.dudx += du * dx * fi;
+            g.dudy += du * dy * fi;
+            g.dvdx += dv * dx * fi;
+            g.dvdy += dv * dy * fi;
+          }
+          if (fluidJ) {
+            const double fj = weighted ? f * k.weightOf(ki) : f;
+            PairSum& gj = gradients[j];
+            gj.a += du * dx * fj;
+            gj.b += du * dy * fj;
+            gj.c += dv * dx * fj;
+            gj.d += dv * dy * fj;
+          }
+        });
+        if (!fluidI) return;
+        PairSum& gi = gradients[i];
+        gi.a += g.dudx;
+        gi.b += g.dudy;
+        gi.c += g.dvdx;
+        gi.d += g.dvdy;
+      });
     double largest = s.molecular;
 #pragma omp parallel for schedule(static) reduction(max : largest)
     for (long i = 0; i < count; ++i) {
-      if (!ps.isFluid(static_cast<std::size_t>(i))) continue;
+      const auto ii = static_cast<std::size_t>(i);
+      if (!ps.isFluid(ii)) continue;
       double nu = s.molecular;
       if (s.sps) {
-        const auto ii = static_cast<std::size_t>(i);
         const double ui = ps.u[ii], vi = ps.v[ii];
-        VelocityGradient g;
-        // init-captures for clang (sweep_options.hpp)
-        list.forEachWithin(ps, ii, re2, [&, inverseRe = inverseRe](std::size_t j, double dx, double dy, double r2) {
-          double f = Weight::inside(r2, inverseRe) / r2;
-          if constexpr (weighted) f *= k.weightOf(ps.kind[j]);
-          const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
-          g.dudx += du * dx * f;
-          g.dudy += du * dy * f;
-          g.dvdx += dv * dx * f;
-          g.dvdy += dv * dy * f;
-        });
+        const PairSum& sum = gradients[ii];
+        VelocityGradient g{.dudx = sum.a, .dudy = sum.b, .dvdx = sum.c, .dvdy = sum.d};
         if (solid) {
           const SolidShare& w = (*solid)[ii];
           g.dudx -= ui * w.gx, g.dudy -= ui * w.gy, g.dvdx -= vi * w.gx, g.dvdy -= vi * w.gy;
@@ -43,7 +75,7 @@ double computeEffectiveViscosity(const Particles& ps, const NeighbourList& list,
         g.dudx *= scale, g.dudy *= scale, g.dvdx *= scale, g.dvdy *= scale;
         nu += smagorinskyViscosity(g, s.smagorinsky, k.spacing);
       }
-      scratch.nuEff[static_cast<std::size_t>(i)] = nu;
+      scratch.nuEff[ii] = nu;
       largest = std::max(largest, nu);
     }
     nuMax = largest;
@@ -57,30 +89,75 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
   const double scale = 2.0 * kDimensions / (k.laplacian.lambda * k.laplacian.n0);
   const double re = k.reLaplacian, re2 = re * re, inverseRe = 1.0 / re, dl = k.spacing;
   const bool wallLaw = s.wallLaw.enabled();
+  // The Laplacian's pair term nu_ij (u_j - u_i) W_ij is the opposite seen from j: each pair
+  // once (pair_sweep.hpp), to each side that is fluid, with each one's nearest wall particle.
+  PairSums& sums = scratch.pairs;
+  const double nearWallR2 = 2.25 * dl * dl;  // (1.5 dl)^2
+  // a, b: fluid and inflow neighbours; c, d: wall and dummy neighbours (no slip)
+  sums.clear(static_cast<std::size_t>(count));
+  std::vector<PairSum>& laplacians = sums.sum;
+  sums.index.assign(static_cast<std::size_t>(count), static_cast<std::uint32_t>(ps.size()));
+  std::vector<std::uint32_t>& nearestWalls = sums.index;
+  std::vector<double>& nearestR2s = scratch.ax;  // the ax, ay written at the end
+  std::fill(nearestR2s.begin(), nearestR2s.begin() + count, nearWallR2);
   withKernel(k.shape, [&](auto kernel) {
   using Weight = decltype(kernel);
+  forEachInPairOrder(list, [&, inverseRe = inverseRe, re2 = re2](std::size_t i) {
+    const Kind ki = ps.kind[i];
+    const bool fluidI = ki == Kind::Fluid, solidI = ki == Kind::Wall || ki == Kind::Dummy;
+    const double ui = ps.u[i], vi = ps.v[i], nui = scratch.nuEff[i];
+    double fx = 0.0, fy = 0.0, wx = 0.0, wy = 0.0;
+    std::size_t nearestWall = ps.size();
+    double nearestR2 = nearWallR2;
+    forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double, double, double r2) {
+      const Kind kj = ps.kind[j];
+      const bool fluidJ = kj == Kind::Fluid;
+      if (!fluidI && !fluidJ) return;
+      const double W = Weight::inside(r2, inverseRe);
+      const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
+      if (fluidI) {
+        const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
+        const double nuij = fluidJ ? 0.5 * (nui + scratch.nuEff[j]) : nui;
+        const double w = nuij * W;
+        (solid ? wx : fx) += du * w;
+        (solid ? wy : fy) += dv * w;
+        if (kj == Kind::Wall && r2 < nearestR2) {
+          nearestR2 = r2;
+          nearestWall = j;
+        }
+      }
+      if (fluidJ) {
+        const double nuj = scratch.nuEff[j];
+        const double w = (fluidI ? 0.5 * (nui + nuj) : nuj) * W;
+        PairSum& lj = laplacians[j];
+        (solidI ? lj.c : lj.a) -= du * w;
+        (solidI ? lj.d : lj.b) -= dv * w;
+        // the first of equally near ones in index order, as from j's own list
+        if (ki == Kind::Wall && r2 < nearestR2s[j]) {
+          nearestR2s[j] = r2;
+          nearestWalls[j] = static_cast<std::uint32_t>(i);
+        }
+      }
+    });
+    if (!fluidI) return;
+    PairSum& li = laplacians[i];
+    li.a += fx;
+    li.b += fy;
+    li.c += wx;
+    li.d += wy;
+    if (nearestR2 < nearestR2s[i]) {
+      nearestR2s[i] = nearestR2;
+      nearestWalls[i] = static_cast<std::uint32_t>(nearestWall);
+    }
+  });
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < count; ++il) {
     const auto i = static_cast<std::size_t>(il);
     if (!ps.isFluid(i)) continue;
     const double ui = ps.u[i], vi = ps.v[i], nui = scratch.nuEff[i];
-    double fx = 0.0, fy = 0.0;  // fluid and inflow neighbours
-    double wx = 0.0, wy = 0.0;  // wall and dummy neighbours (no slip)
-    std::size_t nearestWall = ps.size();
-    double nearestR2 = 2.25 * dl * dl;  // (1.5 dl)^2
-    // init-captures for clang (sweep_options.hpp)
-    list.forEachWithin(ps, i, re2, [&, inverseRe = inverseRe](std::size_t j, double, double, double r2) {
-      const Kind kj = ps.kind[j];
-      const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
-      const double nuij = kj == Kind::Fluid ? 0.5 * (nui + scratch.nuEff[j]) : nui;
-      const double w = nuij * Weight::inside(r2, inverseRe);
-      (solid ? wx : fx) += (ps.u[j] - ui) * w;
-      (solid ? wy : fy) += (ps.v[j] - vi) * w;
-      if (kj == Kind::Wall && r2 < nearestR2) {
-        nearestR2 = r2;
-        nearestWall = j;
-      }
-    });
+    const double fx = laplacians[i].a, fy = laplacians[i].b;
+    double wx = laplacians[i].c, wy = laplacians[i].d;
+    const std::size_t nearestWall = nearestWalls[i];
     wx *= k.solidWeight;  // each wall or dummy particle weighs 1 / wall_subdivision
     wy *= k.solidWeight;
     // The wall's normal and the particle's distance from the wall line, and from where the

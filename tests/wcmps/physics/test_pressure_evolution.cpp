@@ -48,7 +48,7 @@ TEST(PressureEvolution, UniformCompressionRaisesThePressureByRhoC2DivUDt) {
     PressureEvolutionSettings set = settings();
     set.slopeDivergence = slope;
     fillNumberDensity(s);
-    evolvePressure(s.ps, s.list, s.k, set, dt, pOld);
+    evolvePressure(s.ps, s.list, s.k, set, dt, pOld, s.scratch);
     int checked = 0;
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       if (!interior(s.ps, i, 16, 12)) continue;
@@ -99,11 +99,11 @@ double energyDrift(bool slopeDivergence, int steps, double courant) {
     // at the old and the new positions: time-symmetric), then u the other half.
     kick();
     std::vector<double> pOld = s.ps.p;
-    evolvePressure(s.ps, s.list, s.k, set, 0.5 * dt, pOld);
+    evolvePressure(s.ps, s.list, s.k, set, 0.5 * dt, pOld, s.scratch);
     for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.x[i] += dt * s.ps.u[i], s.ps.y[i] += dt * s.ps.v[i];
     relist();
     pOld = s.ps.p;
-    evolvePressure(s.ps, s.list, s.k, set, 0.5 * dt, pOld);
+    evolvePressure(s.ps, s.list, s.k, set, 0.5 * dt, pOld, s.scratch);
     kick();
   }
   return (energy() - start) / start;
@@ -129,7 +129,7 @@ TEST(PressureEvolution, StillWaterKeepsItsHydrostaticPressure) {
   fillNumberDensity(s);
   PressureEvolutionSettings set = settings();
   set.sprayFraction = 0.0;  // the diffusion alone: the block's top corners are not spray
-  evolvePressure(s.ps, s.list, s.k, set, 1e-3, pOld);
+  evolvePressure(s.ps, s.list, s.k, set, 1e-3, pOld, s.scratch);
   for (std::size_t i = 0; i < s.ps.size(); ++i) {
     if (s.ps.isFluid(i)) {
       EXPECT_NEAR(s.ps.p[i], pOld[i], 1e-9 * pOld[i]) << "particle " << i;
@@ -148,7 +148,7 @@ TEST(PressureEvolution, SprayHasTheAtmospheresPressure) {
   s.scratch.resize(s.ps.size());
   fillNumberDensity(s);
   std::vector<double> pOld(s.ps.size(), 5000.0);
-  evolvePressure(s.ps, s.list, s.k, settings(), 1e-4, pOld);
+  evolvePressure(s.ps, s.list, s.k, settings(), 1e-4, pOld, s.scratch);
   int interiorKept = 0;
   for (std::size_t i = 0; i < s.ps.size(); ++i) {
     if (s.ps.id[i] == lone) {
@@ -183,7 +183,7 @@ TEST(PressureEvolution, InteriorDiffusionLeavesTheSurfaceRowsToTheirOwnDivergenc
     PressureEvolutionSettings set = settings();
     set.sprayFraction = 0.0;
     set.diffusionInterior = interiorOnly;
-    evolvePressure(s.ps, s.list, s.k, set, 1e-3, pOld);
+    evolvePressure(s.ps, s.list, s.k, set, 1e-3, pOld, s.scratch);
     double surfaceChange = 0.0;
     for (std::size_t i = 0; i < s.ps.size(); ++i)
       if (s.ps.isFluid(i) && s.ps.surface[i] != 0) surfaceChange = std::max(surfaceChange, std::abs(s.ps.p[i] - pOld[i]));

@@ -1,0 +1,83 @@
+// Sweeps that evaluate each pair once. A sum over pairs whose term for j is the term for i
+// with the roles exchanged (W_ij = W_ji; r_ji = -r_ij) is computed from the lower index of
+// the pair and added to both: half the distances, square roots and weights of a sweep over
+// both sides of every list (measured: bench/README.md, "Each pair once").
+//
+// forEachPairFrom(ps, list, i, radius2, f) calls f(j, dx, dy, r2) for the pairs a sweep
+// visits from i: the j > i of i's list within sqrt(radius2) at the particles' current
+// positions, and the j < i that have no list of their own (dummies without a pressure, which
+// never visit i themselves). (dx, dy) = x_j - x_i.
+//
+// forEachInPairOrder(list, body) calls body(i) for every i of the lists, on all threads:
+// consecutive i in blocks at least the lists' bandwidth long, the even blocks at once and
+// then the odd ones, so that no two threads add to the same j at the same time (a block
+// writes to itself and to the next). The order of the additions, and so the last bits of
+// every sum, depends only on the thread count: two runs on as many threads are identical.
+#pragma once
+
+#include "wcmps/neighbour_list.hpp"
+#include "wcmps/particles.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+namespace wcmps {
+
+namespace detail {
+// The pairs of one part of i's list within sqrt(radius2); unlisted: only the j without a
+// list. Positions and bounds by value, so that a sweep's byte-sized stores (flags) do not
+// make the compiler reload them.
+template <bool unlisted, class F>
+inline void visitPairs(NeighbourList::Range range, const NeighbourList& list, const double* x, const double* y, double xi,
+                       double yi, double radius2, F& f) {
+  for (const std::uint32_t j : range) {
+    if constexpr (unlisted) {
+      if (list.sizeOf(j) != 0) continue;  // it visits i itself
+    }
+    const double dx = x[j] - xi, dy = y[j] - yi, r2 = dx * dx + dy * dy;
+    if (r2 < radius2) f(static_cast<std::size_t>(j), dx, dy, r2);
+  }
+}
+}  // namespace detail
+
+template <class F>
+void forEachPairFrom(const Particles& ps, const NeighbourList& list, std::size_t i, double radius2, F&& f) {
+  const double* x = ps.x.data();
+  const double* y = ps.y.data();
+  const double xi = x[i], yi = y[i];
+  const bool near = list.withinNear(radius2);
+  if (!list.complete()) {
+    detail::visitPairs<true>(list.nearBelow(i), list, x, y, xi, yi, radius2, f);
+    if (!near) detail::visitPairs<true>(list.farBelow(i), list, x, y, xi, yi, radius2, f);
+  }
+  detail::visitPairs<false>(list.nearAbove(i), list, x, y, xi, yi, radius2, f);
+  if (!near) detail::visitPairs<false>(list.farAbove(i), list, x, y, xi, yi, radius2, f);
+}
+
+template <class Body>
+void forEachInPairOrder(const NeighbourList& list, Body&& body) {
+  const std::size_t count = list.count();
+  const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  const std::size_t width = std::max<std::size_t>(list.bandwidth(), 1);
+  std::size_t blocks = std::min(2 * threads, count / width);
+  blocks -= blocks % 2;
+  if (blocks < 2) {
+    for (std::size_t i = 0; i < count; ++i) body(i);
+    return;
+  }
+  const auto pairsOfBlocks = static_cast<long>(blocks / 2);
+#pragma omp parallel
+  for (std::size_t phase = 0; phase < 2; ++phase) {
+#pragma omp for schedule(static)
+    for (long b = 0; b < pairsOfBlocks; ++b) {
+      const std::size_t block = 2 * static_cast<std::size_t>(b) + phase;
+      const std::size_t last = count * (block + 1) / blocks;
+      for (std::size_t i = count * block / blocks; i < last; ++i) body(i);
+    }
+  }
+}
+
+}  // namespace wcmps
