@@ -11,14 +11,13 @@
 // forEachInPairOrder(list, body) calls body(i) for every i of the lists, on all threads:
 // consecutive i in blocks at least the lists' bandwidth long, the even blocks at once and
 // then the odd ones, so that no two threads add to the same j at the same time (a block
-// writes to itself and to the next). The order of the additions, and so the last bits of
-// every sum, depends only on the thread count: two runs on as many threads are identical.
+// writes to itself and to the next). Each particle's sums take their terms in the same
+// order whichever thread runs a block and however many there are: results do not depend
+// on the thread count.
 #pragma once
 
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/particles.hpp"
-
-#include <omp.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -57,12 +56,17 @@ void forEachPairFrom(const Particles& ps, const NeighbourList& list, std::size_t
   if (!near) detail::visitPairs<false>(list.farAbove(i), list, x, y, xi, yi, radius2, f);
 }
 
+// The most blocks forEachInPairOrder cuts the lists into: eight a phase, for up to eight threads.
+inline constexpr std::size_t kPairBlocks = 16;
+
 template <class Body>
 void forEachInPairOrder(const NeighbourList& list, Body&& body) {
   const std::size_t count = list.count();
-  const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   const std::size_t width = std::max<std::size_t>(list.bandwidth(), 1);
-  std::size_t blocks = std::min(2 * threads, count / width);
+  // The blocks depend on the lists alone, not on the thread count: each particle's sums
+  // then take their terms in one order on any number of threads, and a run that changes
+  // its count (thread_governor.hpp) ends as the one-thread run does, byte for byte.
+  std::size_t blocks = std::min(kPairBlocks, count / width);
   blocks -= blocks % 2;
   if (blocks < 2) {
     for (std::size_t i = 0; i < count; ++i) body(i);

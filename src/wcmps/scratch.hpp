@@ -20,10 +20,17 @@ struct PairSums {
   // word-sized: a byte store may alias anything, and would keep a sweep's sums out of registers
   std::vector<std::uint32_t> flag;
   std::vector<std::uint32_t> index;
-  // sum and flag: n entries of 0.
+  // sum and flag: n entries of 0 (on all threads: a serial fill of a few MB a sweep was
+  // a fifth of a two-thread step).
   void clear(std::size_t n) {
-    sum.assign(n, PairSum{});
-    flag.assign(n, 0);
+    sum.resize(n);
+    flag.resize(n);
+    const auto count = static_cast<long>(n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < count; ++i) {
+      sum[static_cast<std::size_t>(i)] = PairSum{};
+      flag[static_cast<std::size_t>(i)] = 0;
+    }
   }
   [[nodiscard]] std::size_t bytes() const noexcept {
     return sum.capacity() * sizeof(PairSum) + (flag.capacity() + index.capacity()) * sizeof(std::uint32_t);

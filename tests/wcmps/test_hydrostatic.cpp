@@ -166,7 +166,9 @@ void expectSettlesToRhoGH(std::vector<std::string> overrides, const char* label,
   // Still water calms down: the start-up noise decays (it does not feed itself, as it
   // does with the Minimum gradient form).
   std::printf("[ calming ] kinetic energy, first half of the window %.4g, second %.4g\n", energyEarly, energyLate);
-  if (calming == Calming::Expected) EXPECT_LT(energyLate, energyEarly);
+  if (calming == Calming::Expected) {
+    EXPECT_LT(energyLate, energyEarly);
+  }
   // ... and its pressure with it: the deepest line's std over the window within 1 % of
   // rho g H (a quarter-wave acoustic mode that the walls pumped read 7 % and growing).
   double mean = 0.0, square = 0.0;

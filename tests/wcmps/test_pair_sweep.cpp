@@ -1,7 +1,7 @@
 // The pair sweep (pair_sweep.hpp) against brute force on random particles with dummies that
 // have no list of their own: every pair within the radius visited exactly once, the sums
-// it scatters equal to the per-particle sums within round-off on one and two threads, and
-// the block order free of two threads adding to one particle at once.
+// it scatters equal to the per-particle sums within round-off and bit for bit the same on
+// one and two threads, and the block order free of two threads adding to one particle at once.
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/pair_sweep.hpp"
@@ -78,7 +78,7 @@ TEST(PairSweep, ScatteredSumsEqualPerParticleSumsOnOneAndTwoThreads) {
   const double radius = 0.03, radius2 = radius * radius;
   Scene s = randomScene(true, radius, 0.006);
   const std::size_t n = s.list.count();
-  ASSERT_LE(4 * s.list.bandwidth(), n);  // two threads get two blocks each: the parallel order runs
+  ASSERT_LE(4 * s.list.bandwidth(), n);  // four blocks at least: the parallel order runs
   // A symmetric term (r^2 itself) and an antisymmetric one (dx), gathered per particle.
   std::vector<double> gatheredSym(n, 0.0), gatheredAnti(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
@@ -87,6 +87,7 @@ TEST(PairSweep, ScatteredSumsEqualPerParticleSumsOnOneAndTwoThreads) {
       gatheredAnti[i] += dx;
     });
   const int before = omp_get_max_threads();
+  std::vector<double> oneThreadSym, oneThreadAnti;
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     std::vector<double> sym(n, 0.0), anti(n, 0.0);
@@ -105,6 +106,12 @@ TEST(PairSweep, ScatteredSumsEqualPerParticleSumsOnOneAndTwoThreads) {
       });
     });
     EXPECT_EQ(collisions.load(), 0) << threads << " threads";
+    if (threads == 1) {
+      oneThreadSym = sym;
+      oneThreadAnti = anti;
+    } else {
+      EXPECT_TRUE(sym == oneThreadSym && anti == oneThreadAnti) << "the sums depend on the thread count";
+    }
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_NEAR(sym[i], gatheredSym[i], 1e-14) << "particle " << i << ", " << threads << " threads";
       EXPECT_NEAR(anti[i], gatheredAnti[i], 1e-14) << "particle " << i << ", " << threads << " threads";

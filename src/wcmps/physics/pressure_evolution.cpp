@@ -125,7 +125,10 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
   // The new pressures go to a copy: a sweep reads its neighbours' old values. Each pair
   // once (pair_sweep.hpp), its term the same seen from either side.
   std::vector<double>& added = scratch.pAdded;
-  added.assign(ps.size(), 0.0);
+  added.resize(ps.size());
+  const auto all = static_cast<long>(ps.size());
+#pragma omp parallel for schedule(static)
+  for (long il = 0; il < all; ++il) added[static_cast<std::size_t>(il)] = 0.0;
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
     using Weight = decltype(kernel);
     forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2](std::size_t i) {
@@ -149,7 +152,6 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
       if (fluidI) added[i] += divergence;
     });
   }, s.slopeDivergence, k.solidWeight != 1.0); });
-  const auto all = static_cast<long>(ps.size());
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < all; ++il) {
     const auto i = static_cast<std::size_t>(il);
