@@ -27,8 +27,8 @@ namespace wcmps {
 
 namespace detail {
 // The pairs of one part of i's list within sqrt(radius2); unlisted: only the j without a
-// list. Positions and bounds by value, so that a sweep's byte-sized stores (flags) do not
-// make the compiler reload them.
+// list. Positions and bounds by value: read through references, the compiler reloaded them
+// after every store of the sweep (a byte store may alias anything).
 template <bool unlisted, class F>
 inline void visitPairs(NeighbourList::Range range, const NeighbourList& list, const double* x, const double* y, double xi,
                        double yi, double radius2, F& f) {

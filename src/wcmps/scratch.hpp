@@ -9,6 +9,17 @@
 
 namespace wcmps {
 
+// The first n entries of v set to value, on all threads (v grown to n where shorter): the
+// sweeps' work arrays, a few MB each at 1e5 particles, whose serial fill was a fifth of a
+// two-thread step.
+template <class T>
+void fillOnAllThreads(std::vector<T>& v, std::size_t n, const T& value) {
+  if (v.size() < n) v.resize(n);
+  const auto count = static_cast<long>(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < count; ++i) v[static_cast<std::size_t>(i)] = value;
+}
+
 // The per-particle sums of a sweep that visits each pair once (pair_sweep.hpp): each such
 // sweep zeroes what it uses and reads its sums back before the next one starts. A particle's
 // four sums lie together (one cache line holds two particles'): a pair adds to all of j's at once.
@@ -17,23 +28,15 @@ struct PairSum {
 };
 struct PairSums {
   std::vector<PairSum> sum;
-  // word-sized: a byte store may alias anything, and would keep a sweep's sums out of registers
-  std::vector<std::uint32_t> flag;
+  std::vector<std::uint8_t> flag;
   std::vector<std::uint32_t> index;
-  // sum and flag: n entries of 0 (on all threads: a serial fill of a few MB a sweep was
-  // a fifth of a two-thread step).
+  // sum and flag: the first n entries 0.
   void clear(std::size_t n) {
-    sum.resize(n);
-    flag.resize(n);
-    const auto count = static_cast<long>(n);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < count; ++i) {
-      sum[static_cast<std::size_t>(i)] = PairSum{};
-      flag[static_cast<std::size_t>(i)] = 0;
-    }
+    fillOnAllThreads(sum, n, PairSum{});
+    fillOnAllThreads(flag, n, std::uint8_t{0});
   }
   [[nodiscard]] std::size_t bytes() const noexcept {
-    return sum.capacity() * sizeof(PairSum) + (flag.capacity() + index.capacity()) * sizeof(std::uint32_t);
+    return sum.capacity() * sizeof(PairSum) + flag.capacity() + index.capacity() * sizeof(std::uint32_t);
   }
 };
 

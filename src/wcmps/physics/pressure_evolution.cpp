@@ -42,7 +42,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   PairSums& sums = scratch.pairs;
   sums.clear(static_cast<std::size_t>(count));
   std::vector<PairSum>& rates = sums.sum;  // a: the divergence's sum, b: the diffusion's
-  std::vector<std::uint32_t>& nearSurfaces = sums.flag;
+  std::vector<std::uint8_t>& nearSurfaces = sums.flag;
   const bool interior = s.diffusionInterior;
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
     using Weight = decltype(kernel);
@@ -53,7 +53,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       const double* v = ps.v.data();
       const double* po = pOld.data();
       PairSum* rate = rates.data();
-      std::uint32_t* near = nearSurfaces.data();
+      std::uint8_t* near = nearSurfaces.data();
       const Kind ki = kind[i];
       if (ki == Kind::Storage) return;
       const bool fluidI = ki == Kind::Fluid, solidI = ki == Kind::Wall || ki == Kind::Dummy;
@@ -90,7 +90,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
           PairSum& rj = rate[j];
           rj.a -= (du * dx + dv * dy) * (e * weightI);
           rj.b -= difference * (w * weightI);
-          near[j] |= static_cast<std::uint32_t>(fluidI && surfaceI);
+          near[j] |= static_cast<std::uint8_t>(fluidI && surfaceI);
         }
       });
       if (!fluidI) return;
@@ -125,10 +125,7 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
   // The new pressures go to a copy: a sweep reads its neighbours' old values. Each pair
   // once (pair_sweep.hpp), its term the same seen from either side.
   std::vector<double>& added = scratch.pAdded;
-  added.resize(ps.size());
-  const auto all = static_cast<long>(ps.size());
-#pragma omp parallel for schedule(static)
-  for (long il = 0; il < all; ++il) added[static_cast<std::size_t>(il)] = 0.0;
+  fillOnAllThreads(added, ps.size(), 0.0);
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
     using Weight = decltype(kernel);
     forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2](std::size_t i) {
@@ -152,6 +149,7 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
       if (fluidI) added[i] += divergence;
     });
   }, s.slopeDivergence, k.solidWeight != 1.0); });
+  const auto all = static_cast<long>(ps.size());
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < all; ++il) {
     const auto i = static_cast<std::size_t>(il);

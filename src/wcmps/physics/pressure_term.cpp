@@ -158,7 +158,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   std::vector<PairSum>& gradients = sums.sum;
   std::vector<double>& myys = scratch.px;
   std::vector<double>& pMins = scratch.py;
-  if (s.corrected) std::fill(myys.begin(), myys.begin() + count, 0.0);
+  if (s.corrected) fillOnAllThreads(myys, static_cast<std::size_t>(count), 0.0);
 
   withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile, auto compressed) {
     using Weight = decltype(kernel);

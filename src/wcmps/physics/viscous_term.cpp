@@ -96,14 +96,10 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
   // a, b: fluid and inflow neighbours; c, d: wall and dummy neighbours (no slip)
   sums.clear(static_cast<std::size_t>(count));
   std::vector<PairSum>& laplacians = sums.sum;
-  sums.index.resize(static_cast<std::size_t>(count));
   std::vector<std::uint32_t>& nearestWalls = sums.index;
   std::vector<double>& nearestR2s = scratch.ax;  // the ax, ay written at the end
-#pragma omp parallel for schedule(static)
-  for (long il = 0; il < count; ++il) {
-    nearestWalls[static_cast<std::size_t>(il)] = static_cast<std::uint32_t>(ps.size());
-    nearestR2s[static_cast<std::size_t>(il)] = nearWallR2;
-  }
+  fillOnAllThreads(nearestWalls, static_cast<std::size_t>(count), static_cast<std::uint32_t>(ps.size()));
+  fillOnAllThreads(nearestR2s, static_cast<std::size_t>(count), nearWallR2);
   withKernel(k.shape, [&](auto kernel) {
   using Weight = decltype(kernel);
   forEachInPairOrder(list, [&, inverseRe = inverseRe, re2 = re2](std::size_t i) {
