@@ -30,11 +30,9 @@ struct PairSums {
   std::vector<PairSum> sum;
   std::vector<std::uint8_t> flag;
   std::vector<std::uint32_t> index;
-  // sum and flag: the first n entries 0.
-  void clear(std::size_t n) {
-    fillOnAllThreads(sum, n, PairSum{});
-    fillOnAllThreads(flag, n, std::uint8_t{0});
-  }
+  // The first n sums 0; the flags, held only by the sweeps that use them, likewise.
+  void clear(std::size_t n) { fillOnAllThreads(sum, n, PairSum{}); }
+  void clearFlags(std::size_t n) { fillOnAllThreads(flag, n, std::uint8_t{0}); }
   [[nodiscard]] std::size_t bytes() const noexcept {
     return sum.capacity() * sizeof(PairSum) + flag.capacity() + index.capacity() * sizeof(std::uint32_t);
   }

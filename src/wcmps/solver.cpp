@@ -70,7 +70,7 @@ Solver::Solver(const CaseConfig& config, Particles particles)
   }
   updateNeighbours();
   numberDensityAndPressure(0.0);  // so that the state at t = 0 carries n and p
-  lastGood_ = particles_;
+  lastGood_.assign(particles_);
   flow_.viscosity = config_.viscosity;
   flow_.speed = particles_.largestFluidSpeed();
   chooseTimeStep();
@@ -88,7 +88,7 @@ std::optional<Instability> Solver::step() {
   if (!failure && steps_ % kWallCheckInterval == 0) failure = checkWalls();
   if (failure) return failure;
   if (steps_ % kWallCheckInterval == 0) {
-    lastGood_ = particles_;
+    lastGood_.assign(particles_);
     lastGoodTime_ = time_;
   }
   chooseTimeStep();

@@ -10,6 +10,7 @@
 #include "wcmps/neighbour_grid.hpp"
 #include "wcmps/neighbour_list.hpp"
 #include "wcmps/operator_constants.hpp"
+#include "wcmps/particle_frame.hpp"
 #include "wcmps/particles.hpp"
 #include "wcmps/physics/viscous_term.hpp"
 #include "wcmps/scratch.hpp"
@@ -53,7 +54,7 @@ class Solver {
   Solver(const CaseConfig& config, Particles particles);
 
   // One time step; returns the instability if the new state is not physical (the
-  // state then holds the failed step; lastGoodState() the state before it).
+  // state then holds the failed step; lastGoodState() the frame of the state before it).
   std::optional<Instability> step();
 
   [[nodiscard]] double time() const noexcept { return time_; }
@@ -61,7 +62,7 @@ class Solver {
   [[nodiscard]] double dt() const noexcept { return dt_.dt; }
   [[nodiscard]] TimeStepBound dtBound() const noexcept { return dt_.bound; }
   [[nodiscard]] const Particles& particles() const noexcept { return particles_; }
-  [[nodiscard]] const Particles& lastGoodState() const noexcept { return lastGood_; }
+  [[nodiscard]] const ParticleFrame& lastGoodState() const noexcept { return lastGood_; }
   [[nodiscard]] double lastGoodTime() const noexcept { return lastGoodTime_; }
   [[nodiscard]] const NeighbourGrid& grid() const noexcept { return grid_; }
   [[nodiscard]] const NeighbourList& neighbourList() const noexcept { return neighbours_; }
@@ -104,7 +105,7 @@ class Solver {
 
   const CaseConfig& config_;
   Particles particles_;
-  Particles lastGood_;
+  ParticleFrame lastGood_;  // what its particle file would hold (particle_frame.hpp)
   double lastGoodTime_ = 0.0;
   NeighbourGrid grid_;
   NeighbourList neighbours_;

@@ -30,7 +30,7 @@ void Solver::restoreState(SolverState s) {
   scratch_.resize(particles_.size());
   grid_.update(particles_);  // already sorted: the order stays, the cells are rebuilt
   listsStale_ = true;
-  lastGood_ = particles_;
+  lastGood_.assign(particles_);
   lastGoodTime_ = time_;
 }
 

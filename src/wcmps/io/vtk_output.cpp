@@ -24,7 +24,7 @@ namespace wcmps {
 
 namespace fs = std::filesystem;
 
-void writeParticlesVtp(const fs::path& file, const Particles& ps, double time) {
+void writeParticlesVtp(const fs::path& file, const ParticleFrame& frame, double time) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkFloatArray> velocity, pressure, density;
@@ -39,16 +39,15 @@ void writeParticlesVtp(const fs::path& file, const Particles& ps, double time) {
   surface->SetName("free_surface");
   id->SetName("id");
   vtkNew<vtkCellArray> vertices;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] == Kind::Storage) continue;
-    const vtkIdType k = points->InsertNextPoint(ps.x[i], ps.y[i], 0.0);
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const vtkIdType k = points->InsertNextPoint(frame.x[i], frame.y[i], 0.0);
     vertices->InsertNextCell(1, &k);
-    velocity->InsertNextTuple3(ps.u[i], ps.v[i], 0.0);
-    pressure->InsertNextValue(static_cast<float>(ps.p[i]));
-    density->InsertNextValue(static_cast<float>(ps.n[i]));
-    kind->InsertNextValue(static_cast<int>(ps.kind[i]));
-    surface->InsertNextValue(ps.surface[i]);
-    id->InsertNextValue(ps.id[i]);
+    velocity->InsertNextTuple3(frame.u[i], frame.v[i], 0.0);
+    pressure->InsertNextValue(frame.p[i]);
+    density->InsertNextValue(frame.n[i]);
+    kind->InsertNextValue(static_cast<int>(frame.kind[i]));
+    surface->InsertNextValue(frame.surface[i]);
+    id->InsertNextValue(frame.id[i]);
   }
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);
@@ -68,6 +67,10 @@ void writeParticlesVtp(const fs::path& file, const Particles& ps, double time) {
     if (writer->Write() != 1 || writer->GetErrorCode() != 0)
       throw OutputError(file.string() + ": VTK could not write the particle file (disk full or not writable?)");
   });
+}
+
+void writeParticlesVtp(const fs::path& file, const Particles& ps, double time) {
+  writeParticlesVtp(file, frameOf(ps), time);
 }
 
 ParticleSeriesWriter::ParticleSeriesWriter(fs::path directory) : directory_(std::move(directory)) {}

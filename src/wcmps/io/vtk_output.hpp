@@ -6,6 +6,7 @@
 // Storage particles are never written.
 #pragma once
 
+#include "wcmps/particle_frame.hpp"
 #include "wcmps/particles.hpp"
 
 #include <filesystem>
@@ -15,7 +16,8 @@
 
 namespace wcmps {
 
-// Writes one .vtp file (atomically).
+// Writes one .vtp file (atomically): a frame, or the frame of a state.
+void writeParticlesVtp(const std::filesystem::path& file, const ParticleFrame& frame, double time);
 void writeParticlesVtp(const std::filesystem::path& file, const Particles& ps, double time);
 
 class ParticleSeriesWriter {

@@ -41,6 +41,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   // (u_ij.r_ij), the diffusion's is the opposite; each goes to the side that is fluid.
   PairSums& sums = scratch.pairs;
   sums.clear(static_cast<std::size_t>(count));
+  sums.clearFlags(static_cast<std::size_t>(count));
   std::vector<PairSum>& rates = sums.sum;  // a: the divergence's sum, b: the diffusion's
   std::vector<std::uint8_t>& nearSurfaces = sums.flag;
   const bool interior = s.diffusionInterior;
