@@ -200,7 +200,8 @@ int commandBench(const std::vector<std::string>& args) {
             << " bytes_per_particle=" << static_cast<double>(solver.bytes()) / static_cast<double>(ps.size())
             << " peak_rss_bytes_per_particle=" << peakBytes / static_cast<double>(ps.size());
   if (governor.chooses())
-    std::cout << " chosen_threads_last=" << omp_get_max_threads() << " steps_on_one=" << governor.stepsOnOne();
+    std::cout << " chosen_threads_last=" << omp_get_max_threads() << " steps_on_one=" << governor.stepsOnOne()
+              << " idle_cores=" << governor.lastIdleCores();
   for (std::size_t p = 0; p < before.size(); ++p)
     std::cout << ' ' << wcmps::kPhaseNames[p] << "_s=" << solver.phaseSeconds(static_cast<wcmps::Phase>(p)) - before[p];
   std::cout << '\n';

@@ -130,7 +130,7 @@ RunResult runCase(const CaseConfig& c, const RunOptions& options) {
   progress.finish();
   result.wallSeconds = wall();
   result.threadUse = ThreadUse{governor.chooses(), omp_get_max_threads(), governor.probes(), governor.stepsOnOne(),
-                               governor.lastRatio()};
+                               governor.lastRatio(), governor.checks(), governor.lastIdleCores()};
   result.steps = solver.steps();
   result.endTime = solver.time();
   probes.flush();

@@ -106,9 +106,9 @@ TEST(Driver, ShortRunWritesTheOutputSet) {
 }
 
 TEST(Driver, ARunChoosingItsThreadsEndsBitForBitLikeOneOnOneThread) {
-  // The open-boundary ogee with the generalized preset: without --threads the run probes
-  // all cores against one after ten steps and may switch (thread_governor.hpp); its frames
-  // are the one-thread run's, byte for byte.
+  // The open-boundary ogee with the generalized preset: without --threads the run starts on
+  // one thread and, where a core is free, probes all cores against one and may switch
+  // (thread_governor.hpp); its frames are the one-thread run's, byte for byte.
   const std::string run = "run '" + sourcePath("mpsCases/ogee45_H100.toml") + "' --end-time 0.03 " +
                           "--set time.output_interval=0.015 --set 'mps.scheme=\"generalized\"' --out '";
   const fs::path one = scratchDir("threads-one"), chosen = scratchDir("threads-chosen");

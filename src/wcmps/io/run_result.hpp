@@ -20,6 +20,8 @@ struct ThreadUse {
   long probes = 0;         // how often it timed all threads against one
   long stepsOnOne = 0;     // steps it ran on one thread
   double lastRatio = 0.0;  // the last probe's median step, all threads over one
+  long checks = 0;         // how often it looked: probes, and the checks that found no free core
+  double idleCores = -1.0; // the machine's idle cores beside the run at the last check (< 0: unknown)
 };
 
 struct RunResult {

@@ -70,7 +70,9 @@ void writeRunSummary(const fs::path& dir, const CaseConfig& c, const Solver& sol
     summary.insert("thread_choice", toml::table{{"last", t.last},
                                                 {"probes", static_cast<std::int64_t>(t.probes)},
                                                 {"steps_on_one", static_cast<std::int64_t>(t.stepsOnOne)},
-                                                {"last_ratio", t.lastRatio}});
+                                                {"last_ratio", t.lastRatio},
+                                                {"checks", static_cast<std::int64_t>(t.checks)},
+                                                {"idle_cores", t.idleCores}});
   }
   if (!r.failure.empty()) summary.insert("failure", r.failure);
   if (r.instability) {

@@ -56,13 +56,14 @@ TEST(RunSummary, SaysHowTheThreadCountWasChosen) {
   const CaseConfig config = loadCaseText(test::kMinimalCase, "summary_tank.toml");
   const Solver solver(config, buildParticles(config));
   RunResult result;
-  result.threadUse = ThreadUse{true, 1, 3, 45, 1.5};
+  result.threadUse = ThreadUse{true, 1, 3, 45, 1.5, 5, 0.25};
   const auto dir = test::scratchDir("run-summary-threads");
   std::filesystem::create_directories(dir);
   writeRunSummary(dir, config, solver, result, 0.1, 2);
   const std::string text = test::readFile(dir / "summary.json");
   for (const std::string& expected : {std::string("\"thread_choice\" : {"), field("last", "1"), field("probes", "3"),
-                                      field("steps_on_one", "45"), field("last_ratio", "1.5"), field("threads", "2")})
+                                      field("steps_on_one", "45"), field("last_ratio", "1.5"), field("checks", "5"),
+                                      field("idle_cores", "0.25"), field("threads", "2")})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in\n" << text;
 }
 
