@@ -134,8 +134,9 @@ def status_table(results, scenes, level="medium"):
     """(markdown, newest runs.csv path or None, missing scenes) of the README's status table.
 
     One row per scene and method at `level`: C = q/H_e^1.5 at the head gauge with its error
-    against WES at the run's H_e (ogees; report.head_discharge_error_pct) or the upstream depth
-    with its error against the paper's (curved beds), the nappe's RMSE against its reference
+    against WES at the run's H_e (ogees; report.head_discharge_error_pct), the upstream depth
+    with its error against the paper's (curved beds), or the surge front's mean offset from the
+    other method's and its RMSE (the dam break), the nappe's RMSE against its reference
     (the comparison tool's metrics are in SI units, compare/README.md; shown in mm), CPU
     seconds and CPU seconds per simulated second."""
     rows, newest, missing = [], None, []
@@ -164,14 +165,20 @@ def status_table(results, scenes, level="medium"):
             if c is not None:
                 err = head_discharge_error_pct(r, info)
                 result = f"C {_g(c)}" + (f" ({err:+.1f} % vs WES)" if err is not None else "")
-            else:
+            elif depth is not None:
                 paper = paper_upstream_depth(scene)
-                result = (f"depth {_g(depth, 4)} m" + (f" ({100.0 * (depth / paper - 1.0):+.1f} % vs {paper:g})" if paper else "")
-                          if depth is not None else "")
+                result = f"depth {_g(depth, 4)} m" + (f" ({100.0 * (depth / paper - 1.0):+.1f} % vs {paper:g})" if paper else "")
+            else:
+                # A transient scene without a measured reference here (the dam break): its surge
+                # front against the other method's, mean offset and RMSE over the run.
+                bias, rmse = _float(r.get("other.surge_position.bias")), _float(r.get("other.surge_position.rmse"))
+                other = next(l for m, l in METHODS if m != method)
+                result = (f"front {bias:+.2g} m vs {other} (RMSE {_g(rmse, 2)} m)"
+                          if bias is not None and rmse is not None else "")
             per_s = _g(cpu / sim) if cpu is not None and sim else ""
             rows.append(f"| {scene} | {label} | {_g(_float(r.get('spacing_m')))} | {result} | "
                         f"{_g(nappe * 1000) if nappe is not None else ''} | {_g(cpu)} | {per_s} |")
-    head = ["| scene | method | Δl or h [m] | C = q/H_e^1.5, or upstream depth | nappe RMSE vs USACE [mm] "
+    head = ["| scene | method | Δl or h [m] | C = q/H_e^1.5, upstream depth or surge front | nappe RMSE vs USACE [mm] "
             "| CPU [s] | CPU per simulated s |",
             "|---|---|---|---|---|---|---|"]
     return "\n".join(head + rows), newest, missing

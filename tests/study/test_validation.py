@@ -150,6 +150,19 @@ class Generator(TempDir, unittest.TestCase):
         self.assertIn("\nold\n", self.page.read_text())
         self.assertIn("ogee60_H100", warnings[0])
 
+    def test_status_row_of_the_dam_break_gives_its_front_against_the_other_method(self):
+        scene = self.tmp / "results" / "damBreak"
+        scene.mkdir(parents=True)
+        (scene / "runs.csv").write_text(
+            "scene,method,level,run,spacing_m,cpu_s,sim_time_s,status,other.surge_position.bias,other.surge_position.rmse\n"
+            "damBreak,mps,medium,mps_medium,0.02,48.3,0.9,ok,-0.0471,0.0689\n"
+            "damBreak,vof,medium,vof_medium,0.02,65.4,0.9,ok,0.0471,0.0689\n")
+        self.page.write_text("<!-- generated: status:damBreak -->\nold\n<!-- end generated -->\n")
+        self.run_it()
+        text = self.page.read_text()
+        self.assertIn("| damBreak | WC-MPS | 0.02 | front -0.047 m vs interFoam (RMSE 0.069 m) |  | 48.3 | 53.7 |", text)
+        self.assertIn("| damBreak | interFoam | 0.02 | front +0.047 m vs WC-MPS (RMSE 0.069 m) |  | 65.4 | 72.7 |", text)
+
     def test_the_script_exits_1_under_check_when_a_page_would_change(self):
         def script(*args):
             return subprocess.run([str(ROOT / "scripts" / "validation"), "--root", str(self.tmp), *args],
