@@ -44,10 +44,14 @@ void ThreadGovernor::start(Phase p) {
     current_ = 1;
     onOne_.clear();
     onMost_.clear();
-    phaseWall_ = clocks_.wall();
-    phaseIdle_ = clocks_.idle();
+    openWindow();
   }
   if (p == Phase::OnMost) current_ = most_;
+}
+
+void ThreadGovernor::openWindow() {
+  phaseWall_ = clocks_.wall();
+  phaseIdle_ = clocks_.idle();
 }
 
 void ThreadGovernor::settle(int threads) {

@@ -52,6 +52,9 @@ class ThreadGovernor {
   template <class Step>
   auto timed(Step&& step) {
     if (current_ != omp_get_max_threads()) omp_set_num_threads(current_);
+    // The window on one thread opens with its first step, not before (a run's set-up, or a
+    // benchmark's warm-up on all threads, would count as the machine's).
+    if (phase_ == Phase::OnOne && stepsInPhase_ == 0) openWindow();
     const double start = omp_get_wtime();
     auto result = step();
     record(omp_get_wtime() - start);
@@ -73,6 +76,7 @@ class ThreadGovernor {
  private:
   enum class Phase { Steady, OnOne, OnMost };
   void start(Phase p);
+  void openWindow();
   void settle(int threads);
 
   int most_, current_;

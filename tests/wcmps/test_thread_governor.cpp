@@ -129,6 +129,25 @@ TEST(ThreadGovernor, AMedianIgnoresASingleSlowStep) {
   EXPECT_EQ(g.threads(), 2);
 }
 
+TEST(ThreadGovernor, TheWindowOnOneOpensWithItsFirstTimedStep) {
+  // A long set-up on all cores between the governor's construction and the first step (the
+  // machine's idle time does not grow then) is not read as a busy machine.
+  const int threadsBefore = omp_get_max_threads();  // timed() sets the count
+  auto m = std::make_shared<Machine>();
+  ThreadGovernor g(2, true, 3, 4, 20, clocksOf(m));
+  m->wall += 5.0;  // five seconds of set-up on both cores: no idle time
+  for (int s = 0; s < 4; ++s)
+    (void)g.timed([&] {
+      m->wall += 30e-3;
+      m->idle += 30e-3;  // the second core idle while the run steps on one
+      return 0;
+    });
+  EXPECT_EQ(g.checks(), 1);
+  EXPECT_NEAR(g.lastIdleCores(), 1.0, 1e-9);
+  EXPECT_EQ(g.threads(), 2) << "the probe on all threads, since a core was free";
+  omp_set_num_threads(threadsBefore);
+}
+
 TEST(ThreadGovernor, TheSystemClocksRead) {
   const GovernorClocks c = systemClocks();
   EXPECT_GT(c.wall(), 0.0);
