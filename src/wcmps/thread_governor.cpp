@@ -26,11 +26,10 @@ double idleSeconds() {
 
 GovernorClocks systemClocks() { return {[] { return omp_get_wtime(); }, idleSeconds}; }
 
-ThreadGovernor::ThreadGovernor(int most, bool choose, long warmup, long window, long period, GovernorClocks clocks)
+ThreadGovernor::ThreadGovernor(int most, bool choose, long window, long period, GovernorClocks clocks)
     : most_(std::max(1, most)),
       current_(most_),
       choose_(choose && most_ > 1),
-      warmup_(warmup),
       window_(std::max(1L, window)),
       period_(period),
       clocks_(std::move(clocks)) {
@@ -57,7 +56,7 @@ void ThreadGovernor::openWindow() {
 void ThreadGovernor::settle(int threads) {
   current_ = threads;
   phase_ = Phase::Steady;
-  stepsSinceCheck_ = 0;
+  stepsInPhase_ = 0;
 }
 
 void ThreadGovernor::record(double seconds) {
@@ -66,13 +65,12 @@ void ThreadGovernor::record(double seconds) {
   ++stepsInPhase_;
   switch (phase_) {
     case Phase::Steady:
-      if (++stepsSinceCheck_ >= period_) start(Phase::OnOne);
+      if (stepsInPhase_ >= period_) start(Phase::OnOne);
       break;
     case Phase::OnOne: {
       onOne_.push_back(seconds);
-      const long enough = checks_ == 0 ? std::max(warmup_, window_) : window_;
       const double elapsed = clocks_.wall() - phaseWall_;
-      if (stepsInPhase_ < enough || elapsed < kIdleWindowSeconds) break;
+      if (stepsInPhase_ < window_ || elapsed < kIdleWindowSeconds) break;
       ++checks_;
       const double idle = clocks_.idle();
       lastIdleCores_ = idle >= 0.0 && phaseIdle_ >= 0.0 && elapsed > 0.0 ? (idle - phaseIdle_) / elapsed : -1.0;

@@ -7,7 +7,7 @@
 // busy process beside it, 0.10 x under heavier load). The results do not depend on the
 // count (every parallel loop writes per particle or in fixed blocks; the reductions are max
 // and min), so the run may switch at any step.
-// It starts on one thread. Every `period` steps (and first after `warmup` steps) it checks:
+// It starts on one thread, and first then and every `period` steps after it checks:
 // `window` steps on one thread (at least kIdleWindowSeconds long), over which it reads how
 // idle the machine's other cores were; where less than half a core was free it stays on
 // one without trying more (trying costs: those steps run at the slow count), else it runs
@@ -40,8 +40,7 @@ class ThreadGovernor {
 
   // most: the count to run with when the machine is free (OpenMP's default, or --threads);
   // choose false (--threads given): always most.
-  ThreadGovernor(int most, bool choose, long warmup = 10, long window = 15, long period = 1500,
-                 GovernorClocks clocks = systemClocks());
+  ThreadGovernor(int most, bool choose, long window = 15, long period = 1500, GovernorClocks clocks = systemClocks());
 
   // The thread count for the next step.
   [[nodiscard]] int threads() const noexcept { return current_; }
@@ -81,10 +80,10 @@ class ThreadGovernor {
 
   int most_, current_;
   bool choose_;
-  long warmup_, window_, period_;
+  long window_, period_;
   GovernorClocks clocks_;
   Phase phase_ = Phase::Steady;
-  long stepsInPhase_ = 0, stepsSinceCheck_ = 0, checks_ = 0, probes_ = 0, stepsOnOne_ = 0;
+  long stepsInPhase_ = 0, checks_ = 0, probes_ = 0, stepsOnOne_ = 0;
   double phaseWall_ = 0.0, phaseIdle_ = 0.0;  // the clocks when the window on one began
   std::vector<double> onMost_, onOne_;
   double lastRatio_ = 0.0, lastIdleCores_ = -1.0;

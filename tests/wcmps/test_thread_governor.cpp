@@ -42,7 +42,7 @@ std::vector<int> drive(ThreadGovernor& g, Machine& m, long steps, double onMost,
 TEST(ThreadGovernor, StartsOnOneAndStaysThereWhenNoCoreIsFree) {
   auto m = std::make_shared<Machine>();
   m->freeCores = 0.05;  // another process on the second core
-  ThreadGovernor g(2, true, 3, 4, 20, clocksOf(m));
+  ThreadGovernor g(2, true, 4, 20, clocksOf(m));
   // Steps of 30 ms: the first check's window (4 steps, 0.12 s) finds no free core.
   std::vector<int> used = drive(g, *m, 40, 60e-3, 30e-3);
   EXPECT_EQ(used, std::vector<int>(40, 1)) << "never a step on two threads";
@@ -59,7 +59,7 @@ TEST(ThreadGovernor, StartsOnOneAndStaysThereWhenNoCoreIsFree) {
 
 TEST(ThreadGovernor, TimesAllThreadsAgainstOneWhereACoreIsFree) {
   auto m = std::make_shared<Machine>();
-  ThreadGovernor g(2, true, 3, 4, 20, clocksOf(m));
+  ThreadGovernor g(2, true, 4, 20, clocksOf(m));
   // Free but slower on two (a memory-bound case): 4 on one, 4 on two, then one.
   std::vector<int> used = drive(g, *m, 4 + 4 + 4, 45e-3, 30e-3);
   EXPECT_EQ(std::vector<int>(used.begin(), used.begin() + 4), std::vector<int>(4, 1));
@@ -69,7 +69,7 @@ TEST(ThreadGovernor, TimesAllThreadsAgainstOneWhereACoreIsFree) {
   EXPECT_NEAR(g.lastRatio(), 1.5, 1e-12);
   EXPECT_NEAR(g.lastIdleCores(), 1.0, 1e-9);
   // Faster on two: kept until the next check, whose window on one costs its steps only.
-  ThreadGovernor h(2, true, 3, 4, 20, clocksOf(m));
+  ThreadGovernor h(2, true, 4, 20, clocksOf(m));
   (void)drive(h, *m, 200, 15e-3, 30e-3);
   EXPECT_EQ(h.threads(), 2);
   EXPECT_GE(h.probes(), 6);
@@ -79,7 +79,7 @@ TEST(ThreadGovernor, TimesAllThreadsAgainstOneWhereACoreIsFree) {
 TEST(ThreadGovernor, TheWindowOnOneLastsLongEnoughToReadTheIdleTime) {
   auto m = std::make_shared<Machine>();
   m->freeCores = 0.0;
-  ThreadGovernor g(2, true, 3, 4, 1000, clocksOf(m));
+  ThreadGovernor g(2, true, 4, 1000, clocksOf(m));
   // 1 ms steps: the check waits for kIdleWindowSeconds of them.
   (void)drive(g, *m, 99, 2e-3, 1e-3);
   EXPECT_EQ(g.checks(), 0);
@@ -92,7 +92,7 @@ TEST(ThreadGovernor, WithoutAnIdleClockTimingAloneDecides) {
   auto m = std::make_shared<Machine>();
   m->idleKnown = false;
   m->freeCores = 0.0;
-  ThreadGovernor g(2, true, 3, 4, 20, clocksOf(m));
+  ThreadGovernor g(2, true, 4, 20, clocksOf(m));
   (void)drive(g, *m, 12, 60e-3, 30e-3);
   EXPECT_EQ(g.probes(), 1);
   EXPECT_EQ(g.threads(), 1);
@@ -102,7 +102,7 @@ TEST(ThreadGovernor, WithoutAnIdleClockTimingAloneDecides) {
 TEST(ThreadGovernor, APinnedOrOneCoreRunIsLeftAlone) {
   for (const int most : {1, 2}) {
     auto m = std::make_shared<Machine>();
-    ThreadGovernor g(most, most == 1, 10, 15, 1500, clocksOf(m));  // one core choosing; two threads pinned
+    ThreadGovernor g(most, most == 1, 15, 1500, clocksOf(m));  // one core choosing; two threads pinned
     const std::vector<int> used = drive(g, *m, 5000, 1.0, 1e-9);
     EXPECT_EQ(used, std::vector<int>(5000, most)) << most;
     EXPECT_EQ(g.checks(), 0);
@@ -114,7 +114,7 @@ TEST(ThreadGovernor, AMedianIgnoresASingleSlowStep) {
   // One 500 ms hiccup (a page fault, an output) in the window on all threads does not
   // send the run to one thread.
   auto m = std::make_shared<Machine>();
-  ThreadGovernor g(2, true, 0, 5, 1000, clocksOf(m));
+  ThreadGovernor g(2, true, 5, 1000, clocksOf(m));
   for (int s = 0; s < 5; ++s) {
     m->wall += 30e-3;
     m->idle += 30e-3;
@@ -134,7 +134,7 @@ TEST(ThreadGovernor, TheWindowOnOneOpensWithItsFirstTimedStep) {
   // machine's idle time does not grow then) is not read as a busy machine.
   const int threadsBefore = omp_get_max_threads();  // timed() sets the count
   auto m = std::make_shared<Machine>();
-  ThreadGovernor g(2, true, 3, 4, 20, clocksOf(m));
+  ThreadGovernor g(2, true, 4, 20, clocksOf(m));
   m->wall += 5.0;  // five seconds of set-up on both cores: no idle time
   for (int s = 0; s < 4; ++s)
     (void)g.timed([&] {
