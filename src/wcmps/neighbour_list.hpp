@@ -13,6 +13,12 @@
 // so a sweep whose pair terms are symmetric can visit each pair once, from its lower index
 // (pair_sweep.hpp): each part records where its j above i begin.
 //
+// The lists lie end to end in one buffer, so that a particle costs its entries, a 4-byte
+// offset and three 2-byte counts. A build writes each thread's block of lists into a region
+// of the buffer as large as that block's lists were at the last build and a little more,
+// then closes the regions up; the first build, and one whose lists outgrew their regions,
+// counts the lists first and writes them where the counts put them.
+//
 // Only particles that run a sweep get a list: fluid, wall, fixed-inlet and buffer
 // particles (the last three need n and p), and dummy particles when they carry a pressure
 // (withDummies: generalized walls, physics/wall_pressure.hpp); other dummy particles have
@@ -48,19 +54,21 @@ class NeighbourList {
     build(ps, grid, radius, 0.0, radius, 0.0, withDummies);
   }
 
-  [[nodiscard]] Range of(std::size_t i) const noexcept { return {first_[i], first_[i] + size_[i]}; }
-  [[nodiscard]] Range nearOf(std::size_t i) const noexcept { return {first_[i], first_[i] + nearSize_[i]}; }
+  [[nodiscard]] Range of(std::size_t i) const noexcept { return {at(start_[i]), at(start_[i + 1])}; }
+  [[nodiscard]] Range nearOf(std::size_t i) const noexcept { return {at(start_[i]), at(start_[i]) + nearSize_[i]}; }
   // The j > i of each part (of the near part alone where radius2 is within the near radius),
   // and the j < i: a pair sweep's halves.
-  [[nodiscard]] Range nearAbove(std::size_t i) const noexcept { return {first_[i] + nearBelow_[i], first_[i] + nearSize_[i]}; }
+  [[nodiscard]] Range nearAbove(std::size_t i) const noexcept {
+    return {at(start_[i]) + nearBelow_[i], at(start_[i]) + nearSize_[i]};
+  }
   [[nodiscard]] Range farAbove(std::size_t i) const noexcept {
-    return {first_[i] + nearSize_[i] + farBelow_[i], first_[i] + size_[i]};
+    return {at(start_[i]) + nearSize_[i] + farBelow_[i], at(start_[i + 1])};
   }
-  [[nodiscard]] Range nearBelow(std::size_t i) const noexcept { return {first_[i], first_[i] + nearBelow_[i]}; }
+  [[nodiscard]] Range nearBelow(std::size_t i) const noexcept { return {at(start_[i]), at(start_[i]) + nearBelow_[i]}; }
   [[nodiscard]] Range farBelow(std::size_t i) const noexcept {
-    return {first_[i] + nearSize_[i], first_[i] + nearSize_[i] + farBelow_[i]};
+    return {at(start_[i]) + nearSize_[i], at(start_[i]) + nearSize_[i] + farBelow_[i]};
   }
-  [[nodiscard]] std::size_t sizeOf(std::size_t i) const noexcept { return size_[i]; }
+  [[nodiscard]] std::size_t sizeOf(std::size_t i) const noexcept { return start_[i + 1] - start_[i]; }
   [[nodiscard]] bool withinNear(double radius2) const noexcept { return radius2 <= near2_; }
   // The largest j - i of any list: a pair sweep's blocks of consecutive i at least this
   // long, every other one at a time, never write the same j from two threads.
@@ -79,20 +87,42 @@ class NeighbourList {
       if (r2 < radius2) f(static_cast<std::size_t>(j), dx, dy, r2);
     }
   }
-  [[nodiscard]] std::size_t count() const noexcept { return first_.size(); }
+  [[nodiscard]] std::size_t count() const noexcept { return start_.size() - 1; }
   // Entries in all lists (pairs counted from both sides).
-  [[nodiscard]] std::size_t entries() const noexcept;
+  [[nodiscard]] std::size_t entries() const noexcept { return start_.back(); }
+  // A part of one list holds at most 65,535 entries, thousands of times what a particle
+  // has in water: only particles collapsed onto each other fill it. The first particle
+  // whose list the last build cut short, or kNoOverflow (the solver stops the run there).
+  static constexpr std::size_t kNoOverflow = static_cast<std::size_t>(-1);
+  static constexpr std::size_t kMostInPart = 65535;
+  [[nodiscard]] std::size_t overflow() const noexcept { return overflow_; }
   // Bytes held by the lists (capacity, not size).
   [[nodiscard]] std::size_t bytes() const noexcept;
 
  private:
-  std::vector<std::vector<std::uint32_t>> chunks_;  // one per thread, contiguous blocks of i
-  std::vector<const std::uint32_t*> first_;
-  std::vector<std::uint32_t> size_, nearSize_;  // of list i's size_[i], the first nearSize_[i] are the near part
-  std::vector<std::uint32_t> nearBelow_, farBelow_;  // the j < i at the start of each part
+  struct Reach {
+    double near2 = 0.0, far2 = 0.0;  // squared reaches of the two parts
+    bool withDummies = false;
+  };
+  // Room for a few more lists than the last build's at the end of each thread's region.
+  static constexpr std::size_t kRegionMargin = 4096;
+  [[nodiscard]] bool buildInRegions(const Particles& ps, const NeighbourGrid& grid, const Reach& reach);
+  void buildCounted(const Particles& ps, const NeighbourGrid& grid, const Reach& reach);
+  struct Gatherer;  // one particle's list, gathered (neighbour_list.cpp)
+  void place(std::size_t i, const Gatherer& gathered, std::uint32_t* out, std::size_t& bandwidth);
+  void reserve(std::size_t needed);
+  [[nodiscard]] const std::uint32_t* at(std::uint32_t offset) const noexcept { return entries_.data() + offset; }
+
+  // Every list in one buffer, list i at [start_[i], start_[i + 1]): a particle costs four
+  // bytes of offset and three two-byte counts beside its entries.
+  std::vector<std::uint32_t> entries_;
+  std::vector<std::uint32_t> start_{0};
+  std::vector<std::uint16_t> nearSize_;               // of list i, the first nearSize_[i] are the near part
+  std::vector<std::uint16_t> nearBelow_, farBelow_;  // the j < i at the start of each part
   std::size_t bandwidth_ = 0;
   bool complete_ = true;
-  std::vector<std::size_t> used_;               // entries filled in each chunk
+  std::size_t overflow_ = kNoOverflow;
+  std::vector<std::size_t> regionUsed_;  // entries each thread's block of lists held at the last build
   double near2_ = 0.0;  // nearRadius^2: a sweep within it reads the near part
 };
 

@@ -78,6 +78,9 @@ Solver::Solver(const CaseConfig& config, Particles particles)
 
 std::optional<Instability> Solver::step() {
   updateNeighbours();
+  if (const std::size_t i = neighbours_.overflow(); i != NeighbourList::kNoOverflow)
+    return Instability{steps_, time_, particles_.id[i], particles_.position(i),
+                       "particles collapsed onto each other: more than 65,535 within the neighbour radius"};
   predict();
   numberDensityAndPressure(dt_.dt);
   auto failure = correct();
