@@ -116,8 +116,10 @@ bool NeighbourList::buildInRegions(const Particles& ps, const NeighbourGrid& gri
   std::size_t end = regionUsed_[0];
   for (std::size_t t = 1; t < threads; ++t) {
     const std::size_t lo = count * t / threads, hi = count * (t + 1) / threads, shift = base[t] - end;
-    std::copy(entries_.data() + base[t], entries_.data() + base[t] + regionUsed_[t], entries_.data() + end);
-    for (std::size_t i = lo; i < hi; ++i) start_[i] -= static_cast<std::uint32_t>(shift);
+    if (shift > 0) {  // (none where the region before was full to its end)
+      std::copy(entries_.data() + base[t], entries_.data() + base[t] + regionUsed_[t], entries_.data() + end);
+      for (std::size_t i = lo; i < hi; ++i) start_[i] -= static_cast<std::uint32_t>(shift);
+    }
     end += regionUsed_[t];
   }
   start_[count] = static_cast<std::uint32_t>(end);
