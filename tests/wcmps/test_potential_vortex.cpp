@@ -88,7 +88,7 @@ VortexReading turnFiveTimes(double inner, const std::string& mps, const char* la
   }
   Solver solver(c, std::move(ps));
   // The speed over the exact in the first 5 mm of water off the inner wall, the next 5 mm
-  // and the 10 mm after, four times a run: how the inner rows slow (generalized-walls.md,
+  // and the 10 mm after, four times a run: how the inner rows slow (vortex.md,
   // "The vortex's inner rows").
   double nextProfile = 0.25 * c.endTime;
   auto printProfile = [&] {
@@ -275,7 +275,7 @@ TEST(PotentialVortex, IntegratedWallsAtTheCrestRadius) {
 // What the rotation loses is the time integrator's: method §3's predictor-corrector takes the
 // pressure force at the predicted positions r* = r + dt u* and then moves the particles by
 // dt^2 times it, a step that is not symplectic and changes a rotating pair's angular momentum
-// by -dt^2 u_ij x F_ij; so the loss is first order in dt (generalized-walls.md, "The vortex's
+// by -dt^2 u_ij x F_ij; so the loss is first order in dt (vortex.md, "The vortex's
 // inner rows"). A wall that dragged the water would lose the same at any dt.
 TEST(RigidRotation, AngularMomentumLossIsFirstOrderInTheTimeStep) {
   const double full = rigidRotationLoss(0.5), half = rigidRotationLoss(0.25);

@@ -34,7 +34,7 @@
 // the pressure that holds it up against gravity through the cut gradient is not the one the
 // hydrostatic pair difference asks of it; the diffusion, over a kernel's width in some
 // hundredths of a second, pulls it there anyway, and the row sinks into the one below with
-// nothing to take it back (docs/validation/generalized-walls.md, "The surface rows sink"). Left
+// nothing to take it back (docs/validation/particle-volume.md, "The surface rows sink"). Left
 // to the continuity equation the surface rows keep the pressure of their own arrangement.
 // Why: eq. (20) reads a kernel cut by the free surface as stretched water, so the paper's
 // scheme must clip tension to zero and flag the surface by eq. (22). Water clipped so
