@@ -18,13 +18,14 @@ results/claims_<variant>.md: the paper's scheme and the default side by side.
 import argparse
 import csv
 import math
+import os
 import statistics
 import sys
 import time
 from pathlib import Path
 
 from .common import (add_study_arguments, console_log, fmt, have_openfoam, read_json, results_root,
-                     sets_from_args, sets_tag, variant_folder, write_text)
+                     sets_from_args, sets_tag, variant_folder, write_json, write_text)
 from .comparison import compare, curve_values
 from .report import METHOD_LABEL, markdown_table, pyplot, read_csv
 from . import executors
@@ -374,9 +375,12 @@ STAND_INS = [
 
 
 def write_claims(path, c1, c2, c3, meta):
+    """claims.md at path, and beside it (.json) its meta: the date and solver that
+    scripts/validation stamps the page's copy with."""
+    write_json(Path(path).with_suffix(".json"), {"meta": meta})
     md = ["# The paper's claims, measured", "",
-          f"Regenerated {time.strftime('%Y-%m-%d %H:%M')} by `{meta['command']}` from the runs "
-          f"under `{meta['results']}` (solver `{meta['wcmps']}`).", "",
+          f"Regenerated {meta['date']} by `{meta['command']}` from the runs "
+          f"under `{meta['results']}` (solver `{Path(meta['wcmps']).name}`).", "",
           (f"WC-MPS overrides on every run: {', '.join(f'`{k}={v}`' for k, v in meta['sets'].items())} "
            f"(variant `{meta['variant']}`)." if meta.get("sets") else
            "WC-MPS: the case files as they are (the project's default scheme; "
@@ -536,9 +540,13 @@ def main(argv=None):
     if code is not None:
         return code
     c1, c2, c3 = done
+    # The results folder as the user named it (not the machine's absolute path: the file is
+    # copied into the validation pages); the date and solver also beside it, for
+    # scripts/validation's stamp.
+    shown = Path(a.results or os.environ.get("STUDY_RESULTS") or "results")
     meta = {"command": " ".join(["scripts/claims"] + (argv if argv is not None else sys.argv[1:])),
-            "results": str(results), "wcmps": str(ctx.wcmps), "sets": sets,
-            "variant": suffix[1:]}
+            "results": shown.as_posix(), "wcmps": str(ctx.wcmps), "sets": sets,
+            "variant": suffix[1:], "date": time.strftime("%Y-%m-%d %H:%M %Z")}
     write_claims(results / f"claims{suffix}.md", c1, c2, c3, meta)
     log(f"written {results / f'claims{suffix}.md'}")
     return 0

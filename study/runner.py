@@ -47,7 +47,10 @@ class Context:
             exe = getattr(self, attr)
             if not exe.is_file():
                 continue
-            dst = folder / f"{exe.name}-{file_sha256(exe)[:16]}"
+            sha = file_sha256(exe)[:16]
+            # (a snapshot given as the executable, $WCMPS_EXE=results/.bin/wcmps-<sha>, keeps its name)
+            name = exe.name[:-len(sha) - 1] if exe.name.endswith("-" + sha) else exe.name
+            dst = folder / f"{name}-{sha}"
             if not dst.exists():
                 # a temporary name of its own: two studies started together snapshot the same
                 # executable, and a shared name lets one move the other's half-written copy

@@ -109,9 +109,10 @@ def _drop_title(text):
 
 
 def _drop_local_images(text):
-    """The text without its image lines that name a file beside the results file
-    (`![..](rating.png)`): results/ is not tracked, so from a page such a link is broken."""
-    kept = [line for line in text.splitlines() if not re.fullmatch(r"\s*!\[[^\]]*\]\([^/():]+\)\s*", line)]
+    """The text without its image lines that name a file by a path relative to the results
+    file (`![..](rating.png)`, `![..](ogee45_H100/compare/.../plot.png)`): results/ is not
+    tracked, so from a page such a link is broken. Links to addresses stay."""
+    kept = [line for line in text.splitlines() if not re.fullmatch(r"\s*!\[[^\]]*\]\((?![a-z]+://)[^()\s]+\)\s*", line)]
     return re.sub(r"\n{3,}", "\n\n", "\n".join(kept)).strip("\n")
 
 

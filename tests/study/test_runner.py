@@ -81,6 +81,10 @@ class MpsRuns(TempDir, unittest.TestCase):
         self.assertTrue(snap.wcmps.is_file())
         self.assertTrue(snap.wcmps.name.startswith("wcmps-"))
         self.assertEqual(self.spec().key(snap), self.spec().key(self.ctx))
+        # a snapshot given as the executable (WCMPS_EXE=results/.bin/wcmps-<sha>) is itself again
+        again = context()
+        again.wcmps = snap.wcmps
+        self.assertEqual(again.snapshot(self.tmp / "bin").wcmps, snap.wcmps)
 
     def test_studies_started_together_snapshot_the_same_executables(self):
         # two studies launched at once used to share one temporary name, and one of them

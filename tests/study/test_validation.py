@@ -73,7 +73,8 @@ class Generator(TempDir, unittest.TestCase):
             "date": "2026-12-21 22:41:40 UTC", "wcmps": "results/.bin/wcmps-e519d6a10ce51cd2"}}))
         rat = self.tmp / "results" / "rating" / "ogee45" / "default"
         rat.mkdir(parents=True)
-        (rat / "rating.md").write_text("# Rating curve\n\n![C against H_e/H_d](rating.png)\n\n"
+        (rat / "rating.md").write_text("# Rating curve\n\n![C against H_e/H_d](rating.png)\n"
+                                       "![a study's plot](ogee45/compare/plots/c.png)\n\n"
                                        "| H_e/H_d | C |\n|---|---|\n| 1 | 2.2 |\n")
         os.utime(rat / "rating.md", (1766361600, 1766361600))   # 2025-12-22 00:00 UTC
         (self.tmp / "docs").mkdir()
@@ -106,9 +107,25 @@ class Generator(TempDir, unittest.TestCase):
         # the rating's figure lies beside its results file, untracked: its link is left out
         self.assertIn("| 1 | 2.2 |", text)
         self.assertNotIn("rating.png", text)
+        self.assertNotIn("c.png", text)
         # the hand-written text around the blocks is kept
         for kept in ("Hand-written set-up.", "Between.", "Hand-written discussion."):
             self.assertIn(kept, text)
+
+    def test_the_claims_file_names_its_solver_and_no_machine_path(self):
+        # scripts/claims' writer: the results folder as the user named it, the solver by its
+        # name, and a JSON beside it that gives the page's copy its stamp
+        from study import claims
+        results = self.tmp / "results"
+        meta = {"command": "scripts/claims --jobs 2", "results": "results", "sets": {}, "variant": "",
+                "wcmps": str(results / ".bin" / "wcmps-0123456789abcdef"), "date": "2026-12-25 09:46 UTC"}
+        claims.write_claims(results / "claims.md", [], [], [], meta)
+        self.page.write_text("# Claims\n\n<!-- generated: results/claims.md -->\nold\n<!-- end generated -->\n")
+        self.run_it()
+        text = self.page.read_text()
+        self.assertIn("from `results/claims.md`, 2026-12-25 09:46 UTC, solver `wcmps-0123456789abcdef`", text)
+        self.assertIn("from the runs under `results` (solver `wcmps-0123456789abcdef`)", text)
+        self.assertNotIn(str(self.tmp), text)
 
     def test_an_absent_file_leaves_its_block_and_warns(self):
         _, warnings = self.run_it()
