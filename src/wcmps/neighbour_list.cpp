@@ -12,6 +12,7 @@ bool runsSweeps(Kind k, bool withDummies) noexcept {
   return k == Kind::Fluid || k == Kind::Wall || k == Kind::InflowFixed || k == Kind::InflowBuffer ||
          (withDummies && k == Kind::Dummy);
 }
+bool isSolid(Kind k) noexcept { return k == Kind::Wall || k == Kind::Dummy; }
 }  // namespace
 
 // One particle's list gathered: its near part (within near2, itself left out) and its far
@@ -21,7 +22,16 @@ struct NeighbourList::Gatherer {
   std::vector<std::uint32_t> nearPart, farPart;
   std::size_t nearCount = 0, farCount = 0;
 
-  void operator()(const Particles& ps, const NeighbourGrid& grid, std::size_t i, double near2, double far2) {
+  // solidPairs false: a wall or dummy particle's list leaves the other wall and dummy particles out.
+  void operator()(const Particles& ps, const NeighbourGrid& grid, std::size_t i, double near2, double far2, bool solidPairs) {
+    if (!solidPairs && isSolid(ps.kind[i])) {
+      gatherWith<true>(ps, grid, i, near2, far2);
+    } else {
+      gatherWith<false>(ps, grid, i, near2, far2);
+    }
+  }
+  template <bool fluidOnly>
+  void gatherWith(const Particles& ps, const NeighbourGrid& grid, std::size_t i, double near2, double far2) {
     NeighbourGrid::IndexRange rows[3];
     const int nrows = grid.blockRows(ps.x[i], ps.y[i], rows);
     std::size_t candidates = 0;
@@ -32,11 +42,13 @@ struct NeighbourList::Gatherer {
     for (int r = 0; r < nrows; ++r)
       for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
         const double dx = ps.x[j] - xi, dy = ps.y[j] - yi, r2 = dx * dx + dy * dy;
+        bool kept = true;
+        if constexpr (fluidOnly) kept = !isSolid(ps.kind[j]);
         // written always, kept only when inside: no branch in the loop
         *nearOut = j;
-        nearOut += (r2 < near2) & (j != i);
+        nearOut += (r2 < near2) & (j != i) & kept;
         *farOut = j;
-        farOut += (r2 >= near2) & (r2 < far2);
+        farOut += (r2 >= near2) & (r2 < far2) & kept;
       }
     nearCount = static_cast<std::size_t>(nearOut - nearPart.data());
     farCount = static_cast<std::size_t>(farOut - farPart.data());
@@ -49,17 +61,19 @@ struct NeighbourList::Gatherer {
 };
 
 void NeighbourList::build(const Particles& ps, const NeighbourGrid& grid, double nearRadius, double nearSkin,
-                          double farRadius, double farSkin, bool withDummies) {
+                          double farRadius, double farSkin, bool withDummies, bool solidPairs) {
   const std::size_t count = grid.activeCount();
   start_.resize(count + 1);
   nearSize_.resize(count);
   nearBelow_.resize(count);
   farBelow_.resize(count);
   near2_ = nearRadius * nearRadius;
+  solidPairs_ = solidPairs;
   const Reach reach{.near2 = (nearRadius + nearSkin) * (nearRadius + nearSkin),
                     .far2 = std::max((nearRadius + nearSkin) * (nearRadius + nearSkin),
                                      (farRadius + farSkin) * (farRadius + farSkin)),
-                    .withDummies = withDummies};
+                    .withDummies = withDummies,
+                    .solidPairs = solidPairs};
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   if (regionUsed_.size() != threads || !buildInRegions(ps, grid, reach)) buildCounted(ps, grid, reach);
 }
@@ -103,7 +117,7 @@ bool NeighbourList::buildInRegions(const Particles& ps, const NeighbourGrid& gri
       start_[i] = static_cast<std::uint32_t>(used);
       complete = complete && runsSweeps(ps.kind[i], reach.withDummies);
       gather.nearCount = gather.farCount = 0;
-      if (runsSweeps(ps.kind[i], reach.withDummies)) gather(ps, grid, i, reach.near2, reach.far2);
+      if (runsSweeps(ps.kind[i], reach.withDummies)) gather(ps, grid, i, reach.near2, reach.far2, reach.solidPairs);
       fits = gather.nearCount <= kMostInPart && gather.farCount <= kMostInPart &&
              used + gather.nearCount + gather.farCount <= base[t + 1];
       if (fits) place(i, gather, entries_.data() + used, bandwidth);
@@ -146,7 +160,7 @@ void NeighbourList::buildCounted(const Particles& ps, const NeighbourGrid& grid,
       // A particle in the grid without a list of its own may be in others' (a dummy).
       complete = complete && runsSweeps(ps.kind[i], reach.withDummies);
       gather.nearCount = gather.farCount = 0;
-      if (runsSweeps(ps.kind[i], reach.withDummies)) gather(ps, grid, i, reach.near2, reach.far2);
+      if (runsSweeps(ps.kind[i], reach.withDummies)) gather(ps, grid, i, reach.near2, reach.far2, reach.solidPairs);
       if (gather.nearCount > kMostInPart || gather.farCount > kMostInPart) overflow = std::min(overflow, i);
       start_[i + 1] = static_cast<std::uint32_t>(std::min(gather.nearCount, kMostInPart) + std::min(gather.farCount, kMostInPart));
     }
@@ -165,7 +179,7 @@ void NeighbourList::buildCounted(const Particles& ps, const NeighbourGrid& grid,
     Gatherer gather;
     for (std::size_t i = lo; i < hi; ++i) {
       gather.nearCount = gather.farCount = 0;
-      if (start_[i + 1] != start_[i]) gather(ps, grid, i, reach.near2, reach.far2);
+      if (start_[i + 1] != start_[i]) gather(ps, grid, i, reach.near2, reach.far2, reach.solidPairs);
       gather.cut();
       place(i, gather, entries_.data() + start_[i], bandwidth);
     }

@@ -22,7 +22,10 @@
 // Only particles that run a sweep get a list: fluid, wall, fixed-inlet and buffer
 // particles (the last three need n and p), and dummy particles when they carry a pressure
 // (withDummies: generalized walls, physics/wall_pressure.hpp); other dummy particles have
-// empty lists; storage particles are not in the grid at all.
+// empty lists; storage particles are not in the grid at all. Where the walls' own number
+// density is not needed (their pressure comes from the fluid: solidPairs false), a wall or
+// dummy particle's list holds only the other kinds, and no sweep visits a pair of two solid
+// particles.
 #pragma once
 
 #include "wcmps/neighbour_grid.hpp"
@@ -48,7 +51,7 @@ class NeighbourList {
   // every pair within nearRadius (farRadius) until two particles have closed in by more
   // than nearSkin (farSkin).
   void build(const Particles& ps, const NeighbourGrid& grid, double nearRadius, double nearSkin, double farRadius,
-             double farSkin, bool withDummies = false);
+             double farSkin, bool withDummies = false, bool solidPairs = true);
   // One part: every j within radius (sweeps at the positions of the build).
   void build(const Particles& ps, const NeighbourGrid& grid, double radius, bool withDummies = false) {
     build(ps, grid, radius, 0.0, radius, 0.0, withDummies);
@@ -76,6 +79,8 @@ class NeighbourList {
   // Whether every particle in some list has a list of its own (dummies without a pressure
   // have none: a pair sweep then also visits those below i).
   [[nodiscard]] bool complete() const noexcept { return complete_; }
+  // Whether pairs of two wall or dummy particles are in the lists (the build's solidPairs).
+  [[nodiscard]] bool solidPairs() const noexcept { return solidPairs_; }
   // Calls f(j, dx, dy, r2) for every j of i's list closer than sqrt(radius2) at the
   // particles' current positions, (dx, dy) = x_j - x_i: the grid's forEachNeighbour
   // over the list (its near part where radius2 is within the near radius).
@@ -103,6 +108,7 @@ class NeighbourList {
   struct Reach {
     double near2 = 0.0, far2 = 0.0;  // squared reaches of the two parts
     bool withDummies = false;
+    bool solidPairs = true;
   };
   // Room for a few more lists than the last build's at the end of each thread's region.
   static constexpr std::size_t kRegionMargin = 4096;
@@ -121,6 +127,7 @@ class NeighbourList {
   std::vector<std::uint16_t> nearBelow_, farBelow_;  // the j < i at the start of each part
   std::size_t bandwidth_ = 0;
   bool complete_ = true;
+  bool solidPairs_ = true;
   std::size_t overflow_ = kNoOverflow;
   std::vector<std::size_t> regionUsed_;  // entries each thread's block of lists held at the last build
   double near2_ = 0.0;  // nearRadius^2: a sweep within it reads the near part

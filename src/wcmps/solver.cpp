@@ -117,7 +117,11 @@ void Solver::updateNeighbours() {
   const double reDensity = config_.reDensityMetres(), far = std::max(config_.reLaplacianMetres(), reDensity);
   listSkin_ = std::max(kListSkin * config_.spacing, margin);
   farSkin_ = std::min(listSkin_, grid_.cellSize() - far);
-  neighbours_.build(particles_, grid_, reDensity, listSkin_, far, farSkin_, config_.pressure.dummyPressure);
+  // Where every wall layer takes its pressure from the fluid (generalized walls), nothing
+  // sums over a pair of two wall or dummy particles but their own number density, which
+  // then counts the fluid only (the particle files show it; no step reads it).
+  const bool wallsFromFluid = config_.pressure.dummyPressure;
+  neighbours_.build(particles_, grid_, reDensity, listSkin_, far, farSkin_, wallsFromFluid, !wallsFromFluid);
   const auto count = static_cast<long>(grid_.activeCount());
   builtX_.resize(static_cast<std::size_t>(count));
   builtY_.resize(static_cast<std::size_t>(count));

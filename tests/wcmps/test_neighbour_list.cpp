@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include <random>
+#include <utility>
 #include <vector>
 
 using namespace wcmps;
@@ -37,9 +38,11 @@ Cloud randomCloud(unsigned seed) {
   return c;
 }
 
-void build(NeighbourList& list, const Cloud& c, bool withDummies) {
-  list.build(c.ps, c.grid, kNear, kNearSkin, kFar, kFarSkin, withDummies);
+void build(NeighbourList& list, const Cloud& c, bool withDummies, bool solidPairs = true) {
+  list.build(c.ps, c.grid, kNear, kNearSkin, kFar, kFarSkin, withDummies, solidPairs);
 }
+
+bool solid(Kind k) { return k == Kind::Wall || k == Kind::Dummy; }
 
 // Moves every particle towards (0.5, 0.3) by `factor` of its distance: more neighbours each.
 void crowd(Cloud& c, double factor) {
@@ -66,10 +69,12 @@ void expectSameLists(const NeighbourList& a, const NeighbourList& b, const char*
 }  // namespace
 
 TEST(NeighbourList, PartsHoldExactlyThePairsWithinEachReach) {
-  for (const bool withDummies : {false, true}) {
+  // (solidPairs false: no pair of two wall or dummy particles, the generalized walls' lists)
+  for (const auto& [withDummies, solidPairs] : {std::pair{false, true}, {true, true}, {true, false}}) {
+    SCOPED_TRACE(testing::Message() << "withDummies " << withDummies << ", solidPairs " << solidPairs);
     const Cloud c = randomCloud(3);
     NeighbourList list;
-    build(list, c, withDummies);
+    build(list, c, withDummies, solidPairs);
     const double near2 = (kNear + kNearSkin) * (kNear + kNearSkin), far2 = (kFar + kFarSkin) * (kFar + kFarSkin);
     std::size_t entries = 0, widest = 0;
     ASSERT_EQ(list.count(), c.ps.size());
@@ -78,7 +83,7 @@ TEST(NeighbourList, PartsHoldExactlyThePairsWithinEachReach) {
       if (c.ps.kind[i] != Kind::Dummy || withDummies)
         for (std::size_t j = 0; j < c.ps.size(); ++j) {
           const double dx = c.ps.x[j] - c.ps.x[i], dy = c.ps.y[j] - c.ps.y[i], r2 = dx * dx + dy * dy;
-          if (j == i || r2 >= far2) continue;
+          if (j == i || r2 >= far2 || (!solidPairs && solid(c.ps.kind[i]) && solid(c.ps.kind[j]))) continue;
           (r2 < near2 ? near : far).push_back(static_cast<std::uint32_t>(j));
           if (j > i) widest = std::max(widest, j - i);
         }
@@ -108,14 +113,14 @@ TEST(NeighbourList, ReusedRegionsGiveTheListsOfAFirstBuild) {
     omp_set_num_threads(threads);
     Cloud c = randomCloud(5);
     NeighbourList kept;
-    build(kept, c, true);
+    build(kept, c, true, false);
     // Small moves (the lists' usual rebuild), then a crowding that outgrows every region,
     // then a spreading out: each build of the kept lists against a first build.
     for (const double factor : {0.002, 0.2, -0.1}) {
       crowd(c, factor);
-      build(kept, c, true);
+      build(kept, c, true, false);
       NeighbourList fresh;
-      build(fresh, c, true);
+      build(fresh, c, true, false);
       expectSameLists(kept, fresh, "after a move");
       EXPECT_EQ(kept.overflow(), NeighbourList::kNoOverflow);
     }
