@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace wcmps {
 
@@ -166,8 +167,15 @@ void NeighbourList::buildCounted(const Particles& ps, const NeighbourGrid& grid,
     }
   }
   start_[0] = 0;
-  for (std::size_t i = 0; i < count; ++i) start_[i + 1] += start_[i];
-  reserve(start_[count]);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    total += start_[i + 1];
+    // (4-byte offsets: some 1e8 particles in one run, tens of GB, would pass it)
+    if (total > std::numeric_limits<std::uint32_t>::max())
+      throw std::length_error("the neighbour lists would hold more than 2^32 entries: too many particles for one run");
+    start_[i + 1] = static_cast<std::uint32_t>(total);
+  }
+  reserve(total);
   std::size_t bandwidth = 0;
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   regionUsed_.assign(threads, 0);
