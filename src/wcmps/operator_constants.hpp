@@ -17,7 +17,7 @@ struct OperatorConstants {
   double solidWeight = 1.0;    // weight of a wall or dummy particle: 1 / [mps] wall_subdivision
   KernelShape shape = KernelShape::Mps;  // the weight of every sum (kernel.hpp)
   [[nodiscard]] double weightOf(Kind kind) const noexcept {
-    return kind == Kind::Wall || kind == Kind::Dummy ? solidWeight : 1.0;
+    return isSolid(kind) ? solidWeight : 1.0;
   }
 };
 

@@ -18,6 +18,8 @@ using Vec2 = Eigen::Vector2d;
 enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2, InflowBuffer = 3, Storage = 4, InflowFixed = 5 };
 
 [[nodiscard]] const char* kindName(Kind kind) noexcept;
+// Wall and dummy particles: the solid the fluid sees.
+[[nodiscard]] constexpr bool isSolid(Kind kind) noexcept { return kind == Kind::Wall || kind == Kind::Dummy; }
 
 struct Particles {
   std::vector<double> x, y;    // position (m)

@@ -21,8 +21,6 @@ using namespace wcmps;
 
 namespace {
 
-bool solid(Kind k) { return k == Kind::Wall || k == Kind::Dummy; }
-
 bool hasList(Kind k) {
   return k == Kind::Fluid || k == Kind::Wall || k == Kind::InflowFixed || k == Kind::InflowBuffer || k == Kind::Dummy;
 }
@@ -37,7 +35,7 @@ std::size_t expectPairsHeld(const Solver& solver, std::size_t i, double radius, 
   for (std::size_t j = 0; j < count; ++j) {
     const double dx = ps.x[j] - ps.x[i], dy = ps.y[j] - ps.y[i];
     if (j == i || dx * dx + dy * dy >= radius * radius || ps.kind[j] == Kind::Storage) continue;
-    if (!solver.neighbourList().solidPairs() && solid(ps.kind[i]) && solid(ps.kind[j])) continue;  // left out by design
+    if (!solver.neighbourList().solidPairs() && isSolid(ps.kind[i]) && isSolid(ps.kind[j])) continue;  // left out by design
     ++pairs;
     const auto key = static_cast<std::uint32_t>(j);
     EXPECT_TRUE(std::binary_search(first.begin(), first.end(), key) || std::binary_search(second.begin(), second.end(), key))

@@ -42,8 +42,6 @@ void build(NeighbourList& list, const Cloud& c, bool withDummies, bool solidPair
   list.build(c.ps, c.grid, kNear, kNearSkin, kFar, kFarSkin, withDummies, solidPairs);
 }
 
-bool solid(Kind k) { return k == Kind::Wall || k == Kind::Dummy; }
-
 // Moves every particle towards (0.5, 0.3) by `factor` of its distance: more neighbours each.
 void crowd(Cloud& c, double factor) {
   for (std::size_t i = 0; i < c.ps.size(); ++i) {
@@ -83,7 +81,7 @@ TEST(NeighbourList, PartsHoldExactlyThePairsWithinEachReach) {
       if (c.ps.kind[i] != Kind::Dummy || withDummies)
         for (std::size_t j = 0; j < c.ps.size(); ++j) {
           const double dx = c.ps.x[j] - c.ps.x[i], dy = c.ps.y[j] - c.ps.y[i], r2 = dx * dx + dy * dy;
-          if (j == i || r2 >= far2 || (!solidPairs && solid(c.ps.kind[i]) && solid(c.ps.kind[j]))) continue;
+          if (j == i || r2 >= far2 || (!solidPairs && isSolid(c.ps.kind[i]) && isSolid(c.ps.kind[j]))) continue;
           (r2 < near2 ? near : far).push_back(static_cast<std::uint32_t>(j));
           if (j > i) widest = std::max(widest, j - i);
         }

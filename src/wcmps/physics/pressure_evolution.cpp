@@ -57,7 +57,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       std::uint8_t* near = nearSurfaces.data();
       const Kind ki = kind[i];
       if (ki == Kind::Storage) return;
-      const bool fluidI = ki == Kind::Fluid, solidI = ki == Kind::Wall || ki == Kind::Dummy;
+      const bool fluidI = ki == Kind::Fluid, solidI = isSolid(ki);
       const bool surfaceI = surface[i] != 0;
       // diffusionInterior: no diffusion in a pair with a free-surface particle (pressure_evolution.hpp).
       const bool diffusesI = !(interior && surfaceI);
@@ -72,7 +72,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         if (!fluidI && !fluidJ) return;
         const double w = Weight::inside(r2, inverseRe);
         const double e = divergenceWeight<Weight>(slope, r2, inverseRe);
-        const bool solidJ = kj == Kind::Wall || kj == Kind::Dummy;
+        const bool solidJ = isSolid(kj);
         const bool surfaceJ = surface[j] != 0;
         const double uj = u[j], vj = v[j];
         // the diffusion's pair term, p_j - p_i less its hydrostatic part, in a pair of fluid

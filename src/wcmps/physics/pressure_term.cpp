@@ -192,7 +192,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
                               epsilon = epsilon, volumes = volume.data()](std::size_t i) {
       const Kind ki = ps.kind[i];
       if (ki == Kind::Storage || !counts(ki)) return;  // fluid particles always count
-      const bool fluidI = ki == Kind::Fluid, solidI = ki == Kind::Wall || ki == Kind::Dummy;
+      const bool fluidI = ki == Kind::Fluid, solidI = isSolid(ki);
       const double pi = ps.p[i];
       const double pRefI = fluidI ? pRefOf(i) : 0.0;
       const double ri = std::max(-pi, 0.0);  // R_i / epsilon of the artificial pressure (tensile)
@@ -226,7 +226,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
           if constexpr (compressed) ei *= volumes[j];
           double rx = dx, ry = dy;
           if constexpr (normalOnly) {
-            if (kj == Kind::Wall || kj == Kind::Dummy) {
+            if (isSolid(kj)) {
               // Only the part of r_ij along the wall's normal: a smooth wall exerts no
               // tangential pressure force (pressure_term.hpp).
               const double nx = ps.nx[j], ny = ps.ny[j], along = dx * nx + dy * ny;

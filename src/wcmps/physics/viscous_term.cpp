@@ -104,7 +104,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
   using Weight = decltype(kernel);
   forEachInPairOrder(list, [&, inverseRe = inverseRe, re2 = re2](std::size_t i) {
     const Kind ki = ps.kind[i];
-    const bool fluidI = ki == Kind::Fluid, solidI = ki == Kind::Wall || ki == Kind::Dummy;
+    const bool fluidI = ki == Kind::Fluid, solidI = isSolid(ki);
     const double ui = ps.u[i], vi = ps.v[i], nui = scratch.nuEff[i];
     double fx = 0.0, fy = 0.0, wx = 0.0, wy = 0.0;
     std::size_t nearestWall = ps.size();
@@ -116,7 +116,7 @@ void viscousAcceleration(const Particles& ps, const NeighbourList& list, const O
       const double W = Weight::inside(r2, inverseRe);
       const double du = ps.u[j] - ui, dv = ps.v[j] - vi;
       if (fluidI) {
-        const bool solid = kj == Kind::Wall || kj == Kind::Dummy;
+        const bool solid = isSolid(kj);
         const double nuij = fluidJ ? 0.5 * (nui + scratch.nuEff[j]) : nui;
         const double w = nuij * W;
         (solid ? wx : fx) += du * w;
