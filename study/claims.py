@@ -18,13 +18,12 @@ results/claims_<variant>.md: the paper's scheme and the default side by side.
 import argparse
 import csv
 import math
-import os
 import statistics
 import sys
 import time
 from pathlib import Path
 
-from .common import (add_study_arguments, console_log, fmt, have_openfoam, read_json, results_root,
+from .common import (ROOT, add_study_arguments, console_log, fmt, have_openfoam, read_json, results_root,
                      sets_from_args, sets_tag, variant_folder, write_json, write_text)
 from .comparison import compare, curve_values
 from .report import METHOD_LABEL, markdown_table, pyplot, read_csv
@@ -540,10 +539,10 @@ def main(argv=None):
     if code is not None:
         return code
     c1, c2, c3 = done
-    # The results folder as the user named it (not the machine's absolute path: the file is
-    # copied into the validation pages); the date and solver also beside it, for
-    # scripts/validation's stamp.
-    shown = Path(a.results or os.environ.get("STUDY_RESULTS") or "results")
+    # The results folder within the checkout as a relative path (the file is copied into the
+    # validation pages, which name no machine's paths); the date and solver also beside it,
+    # for scripts/validation's stamp.
+    shown = results.resolve().relative_to(ROOT) if results.resolve().is_relative_to(ROOT) else results
     meta = {"command": " ".join(["scripts/claims"] + (argv if argv is not None else sys.argv[1:])),
             "results": shown.as_posix(), "wcmps": str(ctx.wcmps), "sets": sets,
             "variant": suffix[1:], "date": time.strftime("%Y-%m-%d %H:%M %Z")}

@@ -13,7 +13,6 @@ bool runsSweeps(Kind k, bool withDummies) noexcept {
   return k == Kind::Fluid || k == Kind::Wall || k == Kind::InflowFixed || k == Kind::InflowBuffer ||
          (withDummies && k == Kind::Dummy);
 }
-bool isSolid(Kind k) noexcept { return k == Kind::Wall || k == Kind::Dummy; }
 }  // namespace
 
 // One particle's list gathered: its near part (within near2, itself left out) and its far
@@ -23,13 +22,18 @@ struct NeighbourList::Gatherer {
   std::vector<std::uint32_t> nearPart, farPart;
   std::size_t nearCount = 0, farCount = 0;
 
-  // solidPairs false: a wall or dummy particle's list leaves the other wall and dummy particles out.
-  void operator()(const Particles& ps, const NeighbourGrid& grid, std::size_t i, double near2, double far2, bool solidPairs) {
-    if (!solidPairs && isSolid(ps.kind[i])) {
-      gatherWith<true>(ps, grid, i, near2, far2);
+  // Gathers i's list; false (nothing gathered) for a particle without a list of its own.
+  // reach.solidPairs false: a wall or dummy particle's list leaves the other wall and dummy
+  // particles out.
+  bool operator()(const Particles& ps, const NeighbourGrid& grid, std::size_t i, const Reach& reach) {
+    nearCount = farCount = 0;
+    if (!runsSweeps(ps.kind[i], reach.withDummies)) return false;
+    if (!reach.solidPairs && isSolid(ps.kind[i])) {
+      gatherWith<true>(ps, grid, i, reach.near2, reach.far2);
     } else {
-      gatherWith<false>(ps, grid, i, near2, far2);
+      gatherWith<false>(ps, grid, i, reach.near2, reach.far2);
     }
+    return true;
   }
   template <bool fluidOnly>
   void gatherWith(const Particles& ps, const NeighbourGrid& grid, std::size_t i, double near2, double far2) {
@@ -116,9 +120,8 @@ bool NeighbourList::buildInRegions(const Particles& ps, const NeighbourGrid& gri
     std::size_t used = base[t];
     for (std::size_t i = lo; i < hi && fits; ++i) {
       start_[i] = static_cast<std::uint32_t>(used);
-      complete = complete && runsSweeps(ps.kind[i], reach.withDummies);
-      gather.nearCount = gather.farCount = 0;
-      if (runsSweeps(ps.kind[i], reach.withDummies)) gather(ps, grid, i, reach.near2, reach.far2, reach.solidPairs);
+      const bool listed = gather(ps, grid, i, reach);
+      complete = complete && listed;
       fits = gather.nearCount <= kMostInPart && gather.farCount <= kMostInPart &&
              used + gather.nearCount + gather.farCount <= base[t + 1];
       if (fits) place(i, gather, entries_.data() + used, bandwidth);
@@ -159,11 +162,11 @@ void NeighbourList::buildCounted(const Particles& ps, const NeighbourGrid& grid,
     for (long il = 0; il < n; ++il) {
       const auto i = static_cast<std::size_t>(il);
       // A particle in the grid without a list of its own may be in others' (a dummy).
-      complete = complete && runsSweeps(ps.kind[i], reach.withDummies);
-      gather.nearCount = gather.farCount = 0;
-      if (runsSweeps(ps.kind[i], reach.withDummies)) gather(ps, grid, i, reach.near2, reach.far2, reach.solidPairs);
+      const bool listed = gather(ps, grid, i, reach);
+      complete = complete && listed;
       if (gather.nearCount > kMostInPart || gather.farCount > kMostInPart) overflow = std::min(overflow, i);
-      start_[i + 1] = static_cast<std::uint32_t>(std::min(gather.nearCount, kMostInPart) + std::min(gather.farCount, kMostInPart));
+      gather.cut();
+      start_[i + 1] = static_cast<std::uint32_t>(gather.nearCount + gather.farCount);
     }
   }
   start_[0] = 0;
@@ -186,8 +189,7 @@ void NeighbourList::buildCounted(const Particles& ps, const NeighbourGrid& grid,
     const std::size_t lo = count * t / nt, hi = count * (t + 1) / nt;
     Gatherer gather;
     for (std::size_t i = lo; i < hi; ++i) {
-      gather.nearCount = gather.farCount = 0;
-      if (start_[i + 1] != start_[i]) gather(ps, grid, i, reach.near2, reach.far2, reach.solidPairs);
+      gather(ps, grid, i, reach);
       gather.cut();
       place(i, gather, entries_.data() + start_[i], bandwidth);
     }
