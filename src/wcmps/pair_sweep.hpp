@@ -42,8 +42,10 @@ inline void visitPairs(NeighbourList::Range range, const NeighbourList& list, co
 }
 }  // namespace detail
 
+// Always inlined into its sweep: out of line (GCC's choice once a sweep has several
+// instantiations) a call a particle cost the step 4-5 % (ogee45_H100, one thread).
 template <class F>
-void forEachPairFrom(const Particles& ps, const NeighbourList& list, std::size_t i, double radius2, F&& f) {
+[[gnu::always_inline]] inline void forEachPairFrom(const Particles& ps, const NeighbourList& list, std::size_t i, double radius2, F&& f) {
   const double* x = ps.x.data();
   const double* y = ps.y.data();
   const double xi = x[i], yi = y[i];

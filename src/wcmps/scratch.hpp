@@ -1,6 +1,7 @@
 // The per-step scratch arrays the sweeps write into.
 #pragma once
 
+#include "wcmps/corrected_divergence.hpp"
 #include "wcmps/solid_share.hpp"
 
 #include <cstddef>
@@ -49,11 +50,14 @@ struct Scratch {
   std::vector<double> pAdded;          // density = "continuity": the correction's share of p
   std::vector<double> volume;          // particle_volume = "compressed": V / V0 at the particle's pressure
   std::vector<SolidShare> solid;       // walls = "integrated": each fluid particle's share of the walls, where it is now
+  std::vector<DivergenceMoments> moments;     // divergence_correction: each fluid particle's G and M
+  std::vector<InverseMoments> inverseMoments;  // its M^-1 near the surface (xx = 0 elsewhere)
   PairSums pairs;                      // the pair sweeps' sums
   [[nodiscard]] std::size_t bytes() const noexcept {
     std::size_t total = 0;
     for (const auto* a : {&ax, &ay, &px, &py, &nuEff, &shiftX, &shiftY, &shiftU, &shiftV, &pOld, &pAdded, &volume}) total += a->capacity() * sizeof(double);
-    return total + solid.capacity() * sizeof(SolidShare) + pairs.bytes();
+    return total + solid.capacity() * sizeof(SolidShare) + moments.capacity() * sizeof(DivergenceMoments) +
+           inverseMoments.capacity() * sizeof(InverseMoments) + pairs.bytes();
   }
   void resize(std::size_t n) {
     // shift*: by shiftParticles, pOld, pAdded, volume: by assignment, when used

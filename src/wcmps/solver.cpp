@@ -29,7 +29,8 @@ PressureEvolutionSettings pressureEvolutionSettings(const CaseConfig& c) {
           .slopeDivergence = c.pressure.form == PressureGradientForm::Conservative,
           .gravity = c.gravity,
           .volumeRelaxation = c.volumeRelaxation,
-          .diffusionInterior = c.diffusionInterior};
+          .diffusionInterior = c.diffusionInterior,
+          .divergenceCorrection = c.divergenceCorrection};
 }
 
 class PhaseTimer {

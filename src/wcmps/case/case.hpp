@@ -182,6 +182,7 @@ struct CaseConfig {
   DensityModel densityModel = DensityModel::Summation;
   double densityDiffusion = 0.1;     // delta of physics/pressure_evolution.hpp
   bool diffusionInterior = false;    // physics/pressure_evolution.hpp: no diffusion with a free-surface particle
+  bool divergenceCorrection = false;  // corrected_divergence.hpp: the divergence near the surface through M^-1
   bool compressedVolumes = false;    // physics/pressure_term.hpp: volumes at their pressure in the pressure force
   double volumeRelaxation = 0.0;     // physics/pressure_evolution.hpp: 0 off, else in diffusion times
   bool shifting = false;             // particle_shifting.hpp

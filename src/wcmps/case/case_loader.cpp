@@ -138,6 +138,8 @@ void readMps(TableReader t, CaseConfig& c) {
   if (c.densityDiffusion < 0.0) t.fail("density_diffusion", "must be >= 0 (0: no pressure diffusion)");
   c.diffusionInterior = choice(t, "density_diffusion_reach", kDefaults.diffusionInterior,
                                {{"all", false}, {"interior", true}});
+  c.divergenceCorrection = t.boolean("divergence_correction", kDefaults.divergenceCorrection);
+  c.pressure.anisotropyCorrected = c.divergenceCorrection;
   c.compressedVolumes =
       choice(t, "particle_volume", generalized || kDefaults.compressedVolumes, {{"nominal", false}, {"compressed", true}});
   c.volumeRelaxation = t.number("volume_relaxation", generalized ? kGeneralizedVolumeRelaxation : kDefaults.volumeRelaxation);
@@ -146,6 +148,10 @@ void readMps(TableReader t, CaseConfig& c) {
   // does not share: a wall particle beside the free surface would pull the water in.
   if (c.densityModel == DensityModel::Continuity && c.wallPressure == WallPressure::Eos && !c.integratedWalls)
     t.fail("density", "\"continuity\" needs wall_pressure = \"extrapolated\", \"generalized\" or \"fitted\" (an EOS wall pressure reads its own number density)");
+  if (c.divergenceCorrection && c.pressure.corrected)
+    t.fail("divergence_correction", "cannot be combined with gradient_correction (both correct the pressure term with a matrix)");
+  if (c.divergenceCorrection && (c.densityModel != DensityModel::Continuity || c.pressure.form != PressureGradientForm::Conservative))
+    t.fail("divergence_correction", "needs density = \"continuity\" and pressure_gradient = \"conservative\" (the corrected divergence and its adjoint pressure term)");
   c.shifting = choice(t, "shifting", kDefaults.shifting, {{"none", false}, {"fickian", true}});
   c.shiftingCoefficient = t.positive("shifting_coefficient", kDefaults.shiftingCoefficient);
   c.shiftingVelocityCorrection = t.boolean("shifting_velocity_correction", kDefaults.shiftingVelocityCorrection);

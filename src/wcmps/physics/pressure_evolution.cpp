@@ -1,9 +1,13 @@
 #include "wcmps/physics/pressure_evolution.hpp"
 
+#include "wcmps/corrected_divergence.hpp"
 #include "wcmps/kernel.hpp"
 #include "wcmps/operators.hpp"
 #include "wcmps/pair_sweep.hpp"
 #include "wcmps/sweep_options.hpp"
+
+#include <type_traits>
+#include <variant>
 
 namespace wcmps {
 
@@ -25,6 +29,9 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   const auto count = static_cast<long>(list.count());
   const double n0 = k.density.n0, re = k.reDensity, re2 = re * re, inverseRe = 1.0 / re;
   const double divergenceScale = kDimensions / (s.slopeDivergence ? k.density.slope : n0);
+  // M of a full kernel is (1 / divergenceScale) I (corrected_divergence.hpp).
+  const double momentFloor = kMinimumMomentFraction / divergenceScale;
+  if (s.divergenceCorrection) scratch.inverseMoments.resize(static_cast<std::size_t>(count));
   const double laplacianScale = 2.0 * kDimensions / (k.density.lambda * n0);
   const double rho0 = s.eos.rho0, c0 = s.eos.c0;
   const double bulkModulus = rho0 * c0 * c0;  // K = rho0 c0^2
@@ -45,7 +52,9 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
   std::vector<PairSum>& rates = sums.sum;  // a: the divergence's sum, b: the diffusion's
   std::vector<std::uint8_t>& nearSurfaces = sums.flag;
   const bool interior = s.diffusionInterior;
-  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
+  std::vector<DivergenceMoments>& moments = scratch.moments;
+  if (s.divergenceCorrection) fillOnAllThreads(moments, static_cast<std::size_t>(count), DivergenceMoments{});
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted, auto corrected) {
     using Weight = decltype(kernel);
     forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2, rho0 = rho0, gx = gx, gy = gy](std::size_t i) {
       const Kind* kind = ps.kind.data();
@@ -64,6 +73,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       const double ui = u[i], vi = v[i], pi = po[i];
       const double weightI = weighted ? k.weightOf(ki) : 1.0;
       double divergence = 0.0, laplacian = 0.0;
+      [[maybe_unused]] std::conditional_t<corrected, DivergenceMoments, std::monostate> mi{};
       bool nearSurface = false;
       forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
         const Kind kj = kind[j];
@@ -85,6 +95,13 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
           divergence += (du * dx + dv * dy) * (e * weight);
           laplacian += difference * (w * weight);
           nearSurface = nearSurface || (fluidJ && surfaceJ);
+          if constexpr (corrected) {
+            if (solidJ) {
+              accumulateWall(mi, e * weight, dx, dy);
+            } else {
+              accumulate(mi, e * weight, du, dv, dx, dy);
+            }
+          }
         }
         if (fluidJ) {
           const double du = solidI ? -uj : ui - uj, dv = solidI ? -vj : vi - vj;
@@ -92,11 +109,19 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
           rj.a -= (du * dx + dv * dy) * (e * weightI);
           rj.b -= difference * (w * weightI);
           near[j] |= static_cast<std::uint8_t>(fluidI && surfaceI);
+          if constexpr (corrected) {
+            if (solidI) {
+              accumulateWall(moments[j], e * weightI, -dx, -dy);
+            } else {
+              accumulate(moments[j], e * weightI, du, dv, -dx, -dy);
+            }
+          }
         }
       });
       if (!fluidI) return;
       rate[i].a += divergence;
       rate[i].b += laplacian;
+      if constexpr (corrected) add(moments[i], mi);
       if (nearSurface || surfaceI) near[i] = 1;
     });
 #pragma omp parallel for schedule(static)
@@ -107,12 +132,23 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
       double divergence = rates[i].a;
       const bool nearSurface = nearSurfaces[i] != 0;
       if (solid) divergence -= ui * (*solid)[i].sx + vi * (*solid)[i].sy;
+      if (s.divergenceCorrection) {
+        InverseMoments& inverse = scratch.inverseMoments[i];
+        inverse = {};
+        if (nearSurface) {
+          DivergenceMoments m = moments[i];
+          if (solid) addSolidShare(m, (*solid)[i]);
+          closeWalls(m, ui, vi);
+          inverse = flooredInverse(m.mxx, m.mxy, m.myy, momentFloor, divergenceScale);
+          divergence = correctedDivergence(m, inverse) / divergenceScale;  // in the sum's units
+        }
+      }
       double rate = -bulkModulus * divergenceScale * divergence + diffusivity * laplacianScale * rates[i].b;
       if (relax && !nearSurface) rate += (volumePressure * (ps.n[i] - n0) - pi) * inverseRelaxation;
       // Spray (settings.sprayFraction, pressure_evolution.hpp): the atmosphere's pressure.
       ps.p[i] = ps.n[i] < sprayDensity ? 0.0 : s.eos.limitTension(pi + dt * rate);
     }
-  }, s.slopeDivergence, k.solidWeight != 1.0); });
+  }, s.slopeDivergence, k.solidWeight != 1.0, s.divergenceCorrection); });
 }
 
 void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const OperatorConstants& k,
@@ -127,7 +163,10 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
   // once (pair_sweep.hpp), its term the same seen from either side.
   std::vector<double>& added = scratch.pAdded;
   fillOnAllThreads(added, ps.size(), 0.0);
-  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted) {
+  // divergence_correction: G of du for the particles evolvePressure corrected (their M^-1 kept).
+  std::vector<DivergenceMoments>& moments = scratch.moments;
+  if (s.divergenceCorrection) fillOnAllThreads(moments, ps.size(), DivergenceMoments{});
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto slope, auto weighted, auto corrected) {
     using Weight = decltype(kernel);
     forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2](std::size_t i) {
       const Kind ki = ps.kind[i];
@@ -144,12 +183,29 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
         // du of a particle the correction does not move is 0.
         const double axj = fluidJ ? ax[j] : 0.0, ayj = fluidJ ? ay[j] : 0.0;
         const double du = axj - axi, dv = ayj - ayi;
-        if (fluidI) divergence += (du * dx + dv * dy) * (weighted ? e * k.weightOf(kj) : e);
-        if (fluidJ) added[j] += (du * dx + dv * dy) * (weighted ? e * k.weightOf(ki) : e);
+        const double ei = weighted ? e * k.weightOf(kj) : e, ej = weighted ? e * k.weightOf(ki) : e;
+        if (fluidI) divergence += (du * dx + dv * dy) * ei;
+        if (fluidJ) added[j] += (du * dx + dv * dy) * ej;
+        if constexpr (corrected) {
+          if (fluidI) {
+            if (!isSolid(kj)) {
+              accumulate(moments[i], ei, du, dv, dx, dy);
+            } else {
+              accumulateWall(moments[i], ei, dx, dy);
+            }
+          }
+          if (fluidJ) {
+            if (!isSolid(ki)) {
+              accumulate(moments[j], ej, -du, -dv, -dx, -dy);
+            } else {
+              accumulateWall(moments[j], ej, -dx, -dy);
+            }
+          }
+        }
       });
       if (fluidI) added[i] += divergence;
     });
-  }, s.slopeDivergence, k.solidWeight != 1.0); });
+  }, s.slopeDivergence, k.solidWeight != 1.0, s.divergenceCorrection); });
   const auto all = static_cast<long>(ps.size());
 #pragma omp parallel for schedule(static)
   for (long il = 0; il < all; ++il) {
@@ -157,6 +213,12 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
     if (!ps.isFluid(i)) continue;
     double divergence = added[i];
     if (solid) divergence -= ax[i] * (*solid)[i].sx + ay[i] * (*solid)[i].sy;
+    if (s.divergenceCorrection && i < scratch.inverseMoments.size() && scratch.inverseMoments[i].xx != 0.0) {
+      DivergenceMoments m = moments[i];
+      if (solid) addSolidShare(m, (*solid)[i]);
+      closeWalls(m, ax[i], ay[i]);
+      divergence = correctedDivergence(m, scratch.inverseMoments[i]) / divergenceScale;
+    }
     ps.p[i] = s.eos.limitTension(ps.p[i] + factor * divergence);
   }
 }

@@ -36,6 +36,12 @@
 // hundredths of a second, pulls it there anyway, and the row sinks into the one below with
 // nothing to take it back (docs/validation/particle-volume.md, "The surface rows sink"). Left
 // to the continuity equation the surface rows keep the pressure of their own arrangement.
+// `divergence_correction` (divergenceCorrection) replaces, for every fluid particle with a
+// free-surface particle within r_e, the divergence sum by the fit through the corrective
+// matrix of corrected_divergence.hpp (its M^-1 kept in scratch.inverseMoments for
+// addCorrectionDivergence and the pressure term's adjoint pair). Why: a sheet thinner than the
+// kernel that speeds up reads as expanding under the kernel sum, and its pressure falls below
+// the atmosphere's (docs/validation/divergence-correction.md).
 // Why: eq. (20) reads a kernel cut by the free surface as stretched water, so the paper's
 // scheme must clip tension to zero and flag the surface by eq. (22). Water clipped so
 // cannot hold a pressure below the atmosphere's where a convex bed asks for it (the ogee
@@ -62,6 +68,7 @@ struct PressureEvolutionSettings {
   double volumeRelaxation = 0.0;  // > 0: the interior's pressure relaxed to its volume (above)
   double sprayFraction = 0.5;     // p = 0 where n < sprayFraction n0 (above); 0: never
   bool diffusionInterior = false;  // the diffusion only between particles not flagged free surface (above)
+  bool divergenceCorrection = false;  // near the surface, the divergence through M^-1 (below)
 };
 
 // p of each fluid particle from pOld (the pressures at the start of the step) advanced

@@ -33,6 +33,9 @@ struct PressureSettings {
   // mpsCases/README.md, "The wall force").
   bool wallNormalOnly = false;
   bool corrected = false;  // the corrective matrix (below)
+  // `[mps] divergence_correction` (corrected_divergence.hpp): beside the free surface each fluid
+  // pair's pressure term is the adjoint of the corrected divergence, (A_i p_i + A_j p_j) e r.
+  bool anisotropyCorrected = false;
   // epsilon of Monaghan's artificial pressure (`[mps] tensile_correction`;
   // physics/pressure_term.hpp): 0 off.
   double tensileCorrection = 0.0;

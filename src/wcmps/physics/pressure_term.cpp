@@ -158,9 +158,19 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
   std::vector<PairSum>& gradients = sums.sum;
   std::vector<double>& myys = scratch.px;
   std::vector<double>& pMins = scratch.py;
-  if (s.corrected) fillOnAllThreads(myys, static_cast<std::size_t>(count), 0.0);
+  // divergence_correction: A_i = (S / d) x the corrected divergence's scaled inverse, which
+  // evolvePressure left for the particles it corrected (xx = 0: A = I).
+  const bool anisotropic = s.anisotropyCorrected && conservativeForm && scratch.inverseMoments.size() >= static_cast<std::size_t>(count);
+  const double fullMoment = k.density.slope / kDimensions;
+  auto anisotropyOf = [&, fullMoment](std::size_t i) {
+    const InverseMoments& m = scratch.inverseMoments[i];
+    return m.xx == 0.0 ? InverseMoments{1.0, 0.0, 1.0} : InverseMoments{m.xx * fullMoment, m.xy * fullMoment, m.yy * fullMoment};
+  };
+  // The matrix sweep's instantiation carries both the corrective matrix and the corrected pairs
+  // (the loader allows one of them), so that the plain sweep has neither's test in its loop.
+  if (s.corrected || anisotropic) fillOnAllThreads(myys, static_cast<std::size_t>(count), 0.0);
 
-  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto correct, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile, auto compressed) {
+  withKernel(k.shape, [&](auto kernel) { withOptions([&](auto matrix, auto conservative, auto weighted, auto normalOnly, auto solidPressure, auto tensile, auto compressed) {
     using Weight = decltype(kernel);
     const double inverseWeightAtSpacing = 1.0 / Weight::inside(k.spacing * k.spacing, inverseRe);
     // Whether j's pressure counts in i's gradient: every particle in the lists but, unless
@@ -189,7 +199,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
     // Each pair once (pair_sweep.hpp): the pair's weight is the same from both sides but
     // for the other one's kind and volume, r_ji = -r_ij.
     forEachInPairOrder(list, [&, &k = k, inverseRe = inverseRe, re2 = re2, inverseWeightAtSpacing = inverseWeightAtSpacing,
-                              epsilon = epsilon, volumes = volume.data()](std::size_t i) {
+                              epsilon = epsilon, volumes = volume.data(), anisotropic = anisotropic](std::size_t i) {
       const Kind ki = ps.kind[i];
       if (ki == Kind::Storage || !counts(ki)) return;  // fluid particles always count
       const bool fluidI = ki == Kind::Fluid, solidI = isSolid(ki);
@@ -209,6 +219,17 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
           e = Weight::inside(r2, inverseRe) / r2;
         }
         const double pj = ps.p[j];
+        // divergence_correction: a fluid pair's (A_i p_i + A_j p_j) r in place of (p_i + p_j) r.
+        [[maybe_unused]] bool pairCorrected = false;
+        [[maybe_unused]] double cx = 0.0, cy = 0.0;
+        if constexpr (matrix) {
+          pairCorrected = anisotropic && fluidI && fluidJ;
+          if (pairCorrected) {
+            const InverseMoments ai = anisotropyOf(i), aj = anisotropyOf(j);
+            cx = pi * (ai.xx * dx + ai.xy * dy) + pj * (aj.xx * dx + aj.xy * dy);
+            cy = pi * (ai.xy * dx + ai.yy * dy) + pj * (aj.xy * dx + aj.yy * dy);
+          }
+        }
         // The artificial pressure, (R_i + R_j) f_ij^4, R = epsilon max(-p, 0), f = W(r_ij) / W(dl)
         // (Monaghan's (2000) exponent): repulsive, and felt only by a pair closer than about
         // dl (f^4 falls off fast beyond it). A pair with neither under tension has none.
@@ -234,10 +255,15 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
               ry = along * ny;
             }
           }
-          const double force = (pj - pRefI + artificial) * ei;
-          gx += force * rx;
-          gy += force * ry;
-          if constexpr (correct) {
+          if (matrix && pairCorrected) {
+            gx += (cx + artificial * rx) * ei;
+            gy += (cy + artificial * ry) * ei;
+          } else {
+            const double force = (pj - pRefI + artificial) * ei;
+            gx += force * rx;
+            gy += force * ry;
+          }
+          if constexpr (matrix) {
             mxx += ei * rx * rx;
             mxy += ei * rx * ry;
             myy += ei * ry * ry;
@@ -255,11 +281,16 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
               ry = along * ny;
             }
           }
-          const double force = (pi - pRefOf(j) + artificial) * ej;
           PairSum& gj = gradients[j];
-          gj.a += force * rx;
-          gj.b += force * ry;
-          if constexpr (correct) {
+          if (matrix && pairCorrected) {
+            gj.a -= (cx - artificial * rx) * ej;
+            gj.b -= (cy - artificial * ry) * ej;
+          } else {
+            const double force = (pi - pRefOf(j) + artificial) * ej;
+            gj.a += force * rx;
+            gj.b += force * ry;
+          }
+          if constexpr (matrix) {
             gj.c += ej * rx * rx;
             gj.d += ej * rx * ry;
             myys[j] += ej * ry * ry;
@@ -270,7 +301,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       PairSum& gi = gradients[i];
       gi.a += gx;
       gi.b += gy;
-      if constexpr (correct) {
+      if constexpr (matrix) {
         gi.c += mxx;
         gi.d += mxy;
         myys[i] += myy;
@@ -282,7 +313,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       if (!ps.isFluid(i)) continue;
       const double pi = ps.p[i], pRef = pRefOf(i);
       const PairSum& sum = gradients[i];
-      double gx = sum.a, gy = sum.b, mxx = sum.c, mxy = sum.d, myy = correct ? myys[i] : 0.0;
+      double gx = sum.a, gy = sum.b, mxx = sum.c, mxy = sum.d, myy = matrix ? myys[i] : 0.0;
       if (solid) {
         // The solid at the mirror pressure p_i - rho0 a_m,i . r, at the particle's own volume.
         const SolidShare& w = (*solid)[i];
@@ -290,7 +321,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         const auto [apx, apy] = mirrorAcceleration(s, w, ps.apx[i], ps.apy[i], ps.u[i], ps.v[i], kNearestStop * k.spacing);
         gx += vi * ((pi - pRef) * w.sx - rho0 * (w.mxx * apx + w.mxy * apy));
         gy += vi * ((pi - pRef) * w.sy - rho0 * (w.mxy * apx + w.myy * apy));
-        if constexpr (correct) {
+        if constexpr (matrix) {
           mxx += vi * w.mxx;
           mxy += vi * w.mxy;
           myy += vi * w.myy;
@@ -300,7 +331,8 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       const double own = compressed ? volume[i] : 1.0;
       scratch.px[i] = own * scale * gx;
       scratch.py[i] = own * scale * gy;
-      if constexpr (correct) {
+      if constexpr (matrix) {
+        if (anisotropic) continue;
         // A = (d / norm) sum e r r^T is I on the full lattice; where it is far from
         // invertible (a splash, a lone particle) the plain form stands.
         const double a = -scale * rho0, axx = a * mxx, axy = a * mxy, ayy = a * myy;
@@ -311,7 +343,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         }
       }
     }
-  }, s.corrected, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly, s.dummyPressure, epsilon > 0.0, compressibility > 0.0); });
+  }, s.corrected || anisotropic, conservativeForm, k.solidWeight != 1.0, s.wallNormalOnly, s.dummyPressure, epsilon > 0.0, compressibility > 0.0); });
 }
 
 }  // namespace wcmps

@@ -27,6 +27,11 @@
 // degree ogee's face (the Wendland weight's slope vanishes at r = 0, so nothing stops them)
 // until one leaves at 54 m/s. How large epsilon must be depends on the kernel's width:
 // tests/wcmps/physics/test_pressure_term.cpp.
+// [project] Corrected pairs (`[mps] divergence_correction`, corrected_divergence.hpp): with the
+// conservative form each pair of fluid particles sums (A_i p_i + A_j p_j) e_ij r_ij in place of
+// (p_i + p_j) e_ij r_ij, A the scaled inverse moments evolvePressure left beside the surface
+// (I elsewhere): the adjoint of the corrected divergence, so that their pair keeps an inviscid
+// block's energy and momentum as the plain pair does.
 // [project] Wall force "normal" (`[mps] wall_force`): a wall particle's term keeps only
 // the part of r_ij along the wall's normal at j, so a wall pushes the water off but
 // never along. Why: a row sliding over the wall lattice meets a tangential force that

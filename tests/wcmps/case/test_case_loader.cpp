@@ -165,6 +165,7 @@ TEST(CaseDefaults, TheReadmePrintsTheDefaultsOfEveryNumberAndChoice) {
       {"mps.density", {c.densityModel == DensityModel::Continuity, "\"continuity\""}},
       {"mps.shifting", {!c.shifting, "\"none\""}},
       {"mps.density_diffusion_reach", {!c.diffusionInterior, "\"all\""}},
+      {"mps.divergence_correction", {!c.divergenceCorrection, "false"}},
       {"mps.particle_volume", {c.compressedVolumes, "\"compressed\""}},
       {"mps.wall_pressure", {c.wallPressure == WallPressure::Fitted, "\"fitted\""}},
       {"mps.wall_force", {!c.pressure.wallNormalOnly, "\"pairwise\""}},

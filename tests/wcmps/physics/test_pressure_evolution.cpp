@@ -1,11 +1,14 @@
 // The continuity-carried pressure (physics/pressure_evolution.hpp): a uniform compression
 // raises p by rho0 c0^2 |div u| dt in the interior, and still water under its hydrostatic
-// pressure stays as it is (the diffusion leaves rho0 g h alone). With the conservative
+// pressure stays as it is (the diffusion leaves rho0 g h alone). A thin sheet stretched along
+// itself reads as expanding under the kernel sum and not through the corrective matrix
+// (divergence_correction). With the conservative
 // gradient's adjoint divergence an inviscid free block keeps its kinetic plus elastic energy;
 // with the MPS divergence beside that gradient it does not.
 #include "wcmps/physics/pressure_evolution.hpp"
 #include "wcmps/physics/free_surface.hpp"
 #include "wcmps/physics/pressure_term.hpp"
+#include "wcmps/lattice_constants.hpp"
 #include "wcmps/operators.hpp"
 
 #include "particle_block.hpp"
@@ -61,16 +64,18 @@ TEST(PressureEvolution, UniformCompressionRaisesThePressureByRhoC2DivUDt) {
 
 namespace {
 // Kinetic plus elastic energy per unit mass, sum_i |u_i|^2 / 2 + p_i^2 / (2 rho0^2 c0^2), of a
-// free block (jittered lattice, random velocities of 0.3 m/s, p = 0 at the start, no gravity,
+// free block (corrected: with divergence_correction's fit beside the block's surface and its
+// adjoint pressure pairs) (jittered lattice, random velocities of 0.3 m/s, p = 0 at the start, no gravity,
 // no walls, no diffusion) after `steps` kick-drift-kick steps with the conservative gradient
 // and the continuity-carried pressure, as a fraction of the start's energy.
-double energyDrift(bool slopeDivergence, int steps, double courant) {
+double energyDrift(bool slopeDivergence, int steps, double courant, bool corrected = false) {
   test::Scene s = test::makeScene(14, 14, 0.15, false);
   PressureEvolutionSettings set = settings();
   set.eos.c0 = 10.0;
   set.diffusion = 0.0;
   set.sprayFraction = 0.0;  // the divergence alone: the block's corners are not spray
   set.slopeDivergence = slopeDivergence;
+  set.divergenceCorrection = corrected;
   const double rho0 = set.eos.rho0, c0 = set.eos.c0, dt = courant * kDl / c0;
   std::mt19937 rng(3);
   std::normal_distribution<double> speed(0.0, 0.3);
@@ -81,9 +86,11 @@ double energyDrift(bool slopeDivergence, int steps, double courant) {
     s.list.build(s.ps, s.grid, cell);
     s.scratch.resize(s.ps.size());
     fillNumberDensity(s);
+    for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.surface[i] = isFreeSurface(s.ps.n[i], s.k.density.n0, 0.97) ? 1 : 0;
   };
   auto kick = [&] {
-    pressureAcceleration(s.ps, s.list, s.k, rho0, PressureSettings{.form = PressureGradientForm::Conservative}, s.scratch);
+    pressureAcceleration(s.ps, s.list, s.k, rho0,
+                         PressureSettings{.form = PressureGradientForm::Conservative, .anisotropyCorrected = corrected}, s.scratch);
     for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.u[i] += 0.5 * dt * s.scratch.px[i], s.ps.v[i] += 0.5 * dt * s.scratch.py[i];
   };
   auto energy = [&] {
@@ -119,6 +126,10 @@ TEST(PressureEvolution, AdjointDivergenceKeepsTheEnergyOfAnInviscidBlock) {
   EXPECT_LT(std::abs(slopeHalf), 0.35 * std::abs(slope));
   EXPECT_GT(std::abs(mps), 10.0 * std::abs(slope));
   EXPECT_GT(std::abs(mpsHalf), 0.8 * std::abs(mps));
+  const double corrected = energyDrift(true, 400, 0.1, true), correctedHalf = energyDrift(true, 800, 0.05, true);
+  std::printf("corrected divergence with its adjoint pressure term %+.2e (%+.2e at dt/2)\n", corrected, correctedHalf);
+  EXPECT_LT(std::abs(corrected), 3e-3);
+  EXPECT_LT(std::abs(correctedHalf), 0.35 * std::abs(corrected));
 }
 
 TEST(PressureEvolution, StillWaterKeepsItsHydrostaticPressure) {
@@ -191,6 +202,92 @@ TEST(PressureEvolution, InteriorDiffusionLeavesTheSurfaceRowsToTheirOwnDivergenc
       EXPECT_EQ(surfaceChange, 0.0);
     } else {
       EXPECT_GT(surfaceChange, 1.0) << "the diffusion everywhere moves the top row's excess";
+    }
+  }
+}
+
+// divergence_correction (corrected_divergence.hpp): a sheet three rows deep, free above and
+// below, stretched along itself without divergence, u = a (x, -y). The kernel's moments in the
+// strip are anisotropic, so the kernel divergence reads the stretching as an expansion and the
+// pressure falls; through M^-1 the divergence of a linear field is zero, under the MPS weight
+// over 2.1 dl and under the preset's Wendland weight over 3.5 dl, wider than the sheet.
+TEST(PressureEvolution, CorrectedDivergenceReadsAStretchedSheetAsIncompressible) {
+  for (const bool wendland : {false, true}) {
+    for (const bool slope : {false, true}) {
+      test::Scene s = test::makeScene(30, 3, 0.0, false);
+      if (wendland) {
+        s.k.shape = KernelShape::Wendland;
+        s.k.reDensity = 3.5 * kDl;
+        s.k.density = latticeConstants(kDl, s.k.reDensity, KernelShape::Wendland);
+        s.list.build(s.ps, s.grid, s.k.reDensity + kDl);
+      }
+      const double a = 2.0, dt = 1e-4;
+      fillNumberDensity(s);
+      for (std::size_t i = 0; i < s.ps.size(); ++i) {
+        s.ps.u[i] = a * s.ps.x[i], s.ps.v[i] = -a * s.ps.y[i];
+        s.ps.surface[i] = isFreeSurface(s.ps.n[i], s.k.density.n0, 0.97) ? 1 : 0;
+      }
+      const std::vector<double> pOld(s.ps.size(), 0.0);
+      double correctedLargest = 0.0, kernelMin = 0.0;
+      int checked = 0;
+      for (const bool corrected : {false, true}) {
+        PressureEvolutionSettings set = settings();
+        set.slopeDivergence = slope;
+        set.sprayFraction = 0.0;
+        set.diffusion = 0.0;  // the divergence alone
+        set.divergenceCorrection = corrected;
+        evolvePressure(s.ps, s.list, s.k, set, dt, pOld, s.scratch);
+        for (std::size_t i = 0; i < s.ps.size(); ++i) {
+          const double x = s.ps.x[i] / kDl;
+          if (x < 5 || x > 24) continue;  // away from the sheet's ends
+          if (corrected) {
+            correctedLargest = std::max(correctedLargest, std::abs(s.ps.p[i]));
+            ++checked;
+          } else {
+            kernelMin = std::min(kernelMin, s.ps.p[i]);
+          }
+        }
+      }
+      const double scale = 1000.0 * 400.0 * a * dt;  // rho0 c0^2 |du/dx| dt
+      std::printf("%s weight, %s divergence: stretched sheet's pressure, kernel %.3g, corrected %.3g of rho0 c0^2 a dt\n",
+                  wendland ? "Wendland 3.5 dl" : "MPS 2.1 dl", slope ? "slope" : "MPS", kernelMin / scale,
+                  correctedLargest / scale);
+      EXPECT_LT(kernelMin, -0.1 * scale) << "the kernel divergence reads an expansion";
+      EXPECT_LT(correctedLargest, 1e-9 * scale);
+      EXPECT_GT(checked, 40);
+    }
+  }
+}
+
+// divergence_correction's walls (corrected_divergence.hpp, closeWalls): a sheet three rows deep
+// sliding along a wall at 1 m/s reads no divergence from it; the same sheet closing in on the
+// wall at 0.1 m/s reads a compression in its bottom rows, as the kernel sum does.
+TEST(PressureEvolution, CorrectedDivergenceReadsAWallsApproachAndNotASlide) {
+  test::Scene s = test::makeScene(30, 3, 0.0, true, 0.5 * kDl);
+  fillNumberDensity(s);
+  for (std::size_t i = 0; i < s.ps.size(); ++i) s.ps.surface[i] = isFreeSurface(s.ps.n[i], s.k.density.n0, 0.97) ? 1 : 0;
+  const std::vector<double> pOld(s.ps.size(), 0.0);
+  PressureEvolutionSettings set = settings();
+  set.slopeDivergence = true;
+  set.sprayFraction = 0.0;
+  set.diffusion = 0.0;
+  set.divergenceCorrection = true;
+  const double dt = 1e-4;
+  for (const bool closing : {false, true}) {
+    for (std::size_t i = 0; i < s.ps.size(); ++i)
+      if (s.ps.isFluid(i)) s.ps.u[i] = closing ? 0.0 : 1.0, s.ps.v[i] = closing ? -0.1 : 0.0;
+    evolvePressure(s.ps, s.list, s.k, set, dt, pOld, s.scratch);
+    double bottomMin = INFINITY, largest = 0.0;
+    for (std::size_t i = 0; i < s.ps.size(); ++i) {
+      const double x = s.ps.x[i] / kDl;
+      if (!s.ps.isFluid(i) || x < 4 || x > 25) continue;
+      largest = std::max(largest, std::abs(s.ps.p[i]));
+      if (s.ps.y[i] < kDl) bottomMin = std::min(bottomMin, s.ps.p[i]);
+    }
+    if (closing) {
+      EXPECT_GT(bottomMin, 0.0) << "the bottom row closing in on the wall is compressed";
+    } else {
+      EXPECT_LT(largest, 1e-9) << "a slide along the wall is no divergence";
     }
   }
 }
