@@ -43,26 +43,26 @@ struct DivergenceMoments {
   double sx = 0.0, sy = 0.0;  // the walls' sum e r, closed by closeWalls
 };
 
-// One pair's share of i's sums: weight e, du = u_j - u_i, r = r_j - r_i.
-inline void accumulate(DivergenceMoments& m, double e, double du, double dv, double rx, double ry) noexcept {
+// One neighbour's share of i's sums: weight e, du = u_j - u_i, r = r_j - r_i. A wall or dummy
+// neighbour (solid) adds its e r towards the walls' velocity (closeWalls) in place of du.
+// withMoments false: G and the walls' e r alone, for a sweep that reuses the M^-1 of its step.
+template <bool withMoments = true>
+void accumulate(DivergenceMoments& m, double e, double du, double dv, double rx, double ry, bool solid) noexcept {
   const double ex = e * rx, ey = e * ry;
-  m.gxx += du * ex;
-  m.gxy += du * ey;
-  m.gyx += dv * ex;
-  m.gyy += dv * ey;
-  m.mxx += ex * rx;
-  m.mxy += ex * ry;
-  m.myy += ey * ry;
-}
-
-// A wall neighbour's share: its moments, and its e r towards the walls' velocity (closeWalls).
-inline void accumulateWall(DivergenceMoments& m, double e, double rx, double ry) noexcept {
-  const double ex = e * rx, ey = e * ry;
-  m.mxx += ex * rx;
-  m.mxy += ex * ry;
-  m.myy += ey * ry;
-  m.sx += ex;
-  m.sy += ey;
+  if (solid) {
+    m.sx += ex;
+    m.sy += ey;
+  } else {
+    m.gxx += du * ex;
+    m.gxy += du * ey;
+    m.gyx += dv * ex;
+    m.gyy += dv * ey;
+  }
+  if constexpr (withMoments) {
+    m.mxx += ex * rx;
+    m.mxy += ex * ry;
+    m.myy += ey * ry;
+  }
 }
 
 // The walls as a free-slip wall at rest along their own mean direction s = sum e r: relative to

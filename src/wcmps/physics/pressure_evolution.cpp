@@ -13,6 +13,15 @@ namespace wcmps {
 
 namespace {
 // The divergence's pair weight: the conservative gradient's adjoint -W'/r, or the MPS W / r^2.
+// divergence_correction: i's sums with the integrated walls' share added and the walls closed
+// as a free-slip wall for the velocity (u, v) (corrected_divergence.hpp).
+DivergenceMoments closedMoments(DivergenceMoments m, const std::vector<SolidShare>* solid, std::size_t i, double u,
+                                double v) noexcept {
+  if (solid) addSolidShare(m, (*solid)[i]);
+  closeWalls(m, u, v);
+  return m;
+}
+
 template <class Weight, class Slope>
 double divergenceWeight(Slope, double r2, double inverseRe) noexcept {
   if constexpr (Slope::value) {
@@ -95,13 +104,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
           divergence += (du * dx + dv * dy) * (e * weight);
           laplacian += difference * (w * weight);
           nearSurface = nearSurface || (fluidJ && surfaceJ);
-          if constexpr (corrected) {
-            if (solidJ) {
-              accumulateWall(mi, e * weight, dx, dy);
-            } else {
-              accumulate(mi, e * weight, du, dv, dx, dy);
-            }
-          }
+          if constexpr (corrected) accumulate(mi, e * weight, du, dv, dx, dy, solidJ);
         }
         if (fluidJ) {
           const double du = solidI ? -uj : ui - uj, dv = solidI ? -vj : vi - vj;
@@ -109,13 +112,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
           rj.a -= (du * dx + dv * dy) * (e * weightI);
           rj.b -= difference * (w * weightI);
           near[j] |= static_cast<std::uint8_t>(fluidI && surfaceI);
-          if constexpr (corrected) {
-            if (solidI) {
-              accumulateWall(moments[j], e * weightI, -dx, -dy);
-            } else {
-              accumulate(moments[j], e * weightI, du, dv, -dx, -dy);
-            }
-          }
+          if constexpr (corrected) accumulate(moments[j], e * weightI, du, dv, -dx, -dy, solidI);
         }
       });
       if (!fluidI) return;
@@ -136,9 +133,7 @@ void evolvePressure(Particles& ps, const NeighbourList& list, const OperatorCons
         InverseMoments& inverse = scratch.inverseMoments[i];
         inverse = {};
         if (nearSurface) {
-          DivergenceMoments m = moments[i];
-          if (solid) addSolidShare(m, (*solid)[i]);
-          closeWalls(m, ui, vi);
+          const DivergenceMoments m = closedMoments(moments[i], solid, i, ui, vi);
           inverse = flooredInverse(m.mxx, m.mxy, m.myy, momentFloor, divergenceScale);
           divergence = correctedDivergence(m, inverse) / divergenceScale;  // in the sum's units
         }
@@ -187,20 +182,9 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
         if (fluidI) divergence += (du * dx + dv * dy) * ei;
         if (fluidJ) added[j] += (du * dx + dv * dy) * ej;
         if constexpr (corrected) {
-          if (fluidI) {
-            if (!isSolid(kj)) {
-              accumulate(moments[i], ei, du, dv, dx, dy);
-            } else {
-              accumulateWall(moments[i], ei, dx, dy);
-            }
-          }
-          if (fluidJ) {
-            if (!isSolid(ki)) {
-              accumulate(moments[j], ej, -du, -dv, -dx, -dy);
-            } else {
-              accumulateWall(moments[j], ej, -dx, -dy);
-            }
-          }
+          // M^-1 is evolvePressure's: G and the walls' e r alone.
+          if (fluidI) accumulate<false>(moments[i], ei, du, dv, dx, dy, isSolid(kj));
+          if (fluidJ) accumulate<false>(moments[j], ej, -du, -dv, -dx, -dy, isSolid(ki));
         }
       });
       if (fluidI) added[i] += divergence;
@@ -214,9 +198,7 @@ void addCorrectionDivergence(Particles& ps, const NeighbourList& list, const Ope
     double divergence = added[i];
     if (solid) divergence -= ax[i] * (*solid)[i].sx + ay[i] * (*solid)[i].sy;
     if (s.divergenceCorrection && i < scratch.inverseMoments.size() && scratch.inverseMoments[i].xx != 0.0) {
-      DivergenceMoments m = moments[i];
-      if (solid) addSolidShare(m, (*solid)[i]);
-      closeWalls(m, ax[i], ay[i]);
+      const DivergenceMoments m = closedMoments(moments[i], solid, i, ax[i], ay[i]);
       divergence = correctedDivergence(m, scratch.inverseMoments[i]) / divergenceScale;
     }
     ps.p[i] = s.eos.limitTension(ps.p[i] + factor * divergence);

@@ -206,6 +206,10 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
       const double pi = ps.p[i];
       const double pRefI = fluidI ? pRefOf(i) : 0.0;
       const double ri = std::max(-pi, 0.0);  // R_i / epsilon of the artificial pressure (tensile)
+      [[maybe_unused]] InverseMoments ai{};
+      if constexpr (matrix) {
+        if (anisotropic && fluidI) ai = anisotropyOf(i);
+      }
       double gx = 0.0, gy = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0;
       forEachPairFrom(ps, list, i, re2, [&](std::size_t j, double dx, double dy, double r2) {
         const Kind kj = ps.kind[j];
@@ -225,7 +229,7 @@ void pressureAcceleration(const Particles& ps, const NeighbourList& list, const 
         if constexpr (matrix) {
           pairCorrected = anisotropic && fluidI && fluidJ;
           if (pairCorrected) {
-            const InverseMoments ai = anisotropyOf(i), aj = anisotropyOf(j);
+            const InverseMoments aj = anisotropyOf(j);
             cx = pi * (ai.xx * dx + ai.xy * dy) + pj * (aj.xx * dx + aj.xy * dy);
             cy = pi * (ai.xy * dx + ai.yy * dy) + pj * (aj.xy * dx + aj.yy * dy);
           }
